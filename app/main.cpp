@@ -1,0 +1,139 @@
+// uwblast: the command-line driver. Thin: parse arguments, load the case, dispatch.
+#include <CLI/CLI.hpp>
+#include <omp.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "registry.hpp"
+#include "uwblast/core/config.hpp"
+#include "uwblast/core/log.hpp"
+#include "uwblast/core/output.hpp"
+#include "uwblast/scenario/kind.hpp"
+#include "uwblast/version.hpp"
+
+namespace fs = std::filesystem;
+using namespace uwb;
+
+namespace {
+
+int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
+  try {
+    auto c = scenario::load_case(path, sets);
+    std::printf("%s: OK (kind = \"%s\")\n", path.c_str(), c.kind->name.c_str());
+    return 0;
+  } catch (const config::ConfigError& e) {
+    for (auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.format().c_str());
+    std::fprintf(stderr, "%s: %zu error(s)\n", path.c_str(), e.diagnostics().size());
+    return 2;
+  }
+}
+
+int cmd_run(const std::string& path, std::string out, const std::vector<std::string>& sets,
+            int threads) {
+  scenario::LoadedCase c;
+  try {
+    c = scenario::load_case(path, sets);
+  } catch (const config::ConfigError& e) {
+    for (auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.format().c_str());
+    std::fprintf(stderr, "%s: %zu error(s); nothing was run\n", path.c_str(), e.diagnostics().size());
+    return 2;
+  }
+  if (out.empty()) out = fs::path(path).stem().string();
+  omp_set_num_threads(threads);
+  scenario::RunContext ctx{out, threads, path};
+  log::info("uwblast {}: running {} (kind {}) with {} thread(s) into {}/", kVersion, path,
+            c.kind->name, threads, out);
+  auto s = scenario::run_case(c, ctx);
+  std::printf("%s\n", s.dump(2).c_str());
+  log::info("wrote {}/summary.json", out);
+  return 0;
+}
+
+int cmd_validate(const std::string& only, const std::string& json, bool fast, bool list) {
+  auto reg = app::validation_registry();
+  auto cases = reg.select(only, fast);
+  if (list) {
+    for (auto* c : cases) std::printf("%-32s %s%s\n", c->name.c_str(), c->description.c_str(), c->fast ? "" : " (slow)");
+    return 0;
+  }
+  if (cases.empty()) {
+    std::fprintf(stderr, "no verification case matches '%s'; see `uwblast validate --list`\n", only.c_str());
+    return 2;
+  }
+  std::vector<validation::Check> all;
+  for (auto* c : cases) {
+    log::info("validate: {} ...", c->name);
+    auto r = c->run();
+    if (r.empty()) r.push_back({c->name + ".no_checks", NAN, 0, 0, "", false});
+    all.insert(all.end(), r.begin(), r.end());
+  }
+  std::printf("%s", validation::format_table(all).c_str());
+  if (!json.empty()) output::atomic_write(json, validation::to_json(all));
+  std::size_t failed = 0;
+  for (auto& c : all) failed += !c.pass;
+  std::printf("%zu check(s), %zu failed\n", all.size(), failed);
+  return failed ? 1 : 0;
+}
+
+int cmd_schema(const std::string& kind) {
+  std::string md;
+  for (auto& k : scenario::all_kinds()) {
+    if (!kind.empty() && k.name != kind) continue;
+    md += config::to_markdown(scenario::case_schema(k), "kind = \"" + k.name + "\": " + k.help) + "\n";
+  }
+  if (md.empty()) {
+    std::fprintf(stderr, "unknown kind '%s'\n", kind.c_str());
+    return 2;
+  }
+  std::printf("%s", md.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"uwblast: CFD-DEM simulator of block motion in underwater bench blasting"};
+  app.set_version_flag("--version", std::string("uwblast ") + kVersion);
+  app.require_subcommand(1);
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "Only warnings and errors on stderr");
+
+  std::string case_path, out, only, json, kind;
+  std::vector<std::string> sets;
+  int threads = omp_get_max_threads();
+  bool fast = false, list = false;
+
+  auto* run = app.add_subcommand("run", "Run a case");
+  run->add_option("case", case_path, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", out, "Output folder (default: named after the case)");
+  run->add_option("--set", sets, "Override a case key: --set dem.dt=2e-6 (repeatable)");
+  run->add_option("--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
+
+  auto* check = app.add_subcommand("check", "Validate a case file without running it");
+  check->add_option("case", case_path, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  check->add_option("--set", sets, "Override a case key (as for run)");
+
+  auto* val = app.add_subcommand("validate", "Run the built-in verification cases");
+  val->add_option("--only", only, "Only cases whose dotted name starts with this prefix");
+  val->add_option("--json", json, "Also write the results as a JSON array to FILE");
+  val->add_flag("--fast", fast, "Only the fast cases (the CTest set)");
+  val->add_flag("--list", list, "List the cases and exit");
+
+  auto* sch = app.add_subcommand("schema", "Print the case-file reference (Markdown)");
+  sch->add_option("--kind", kind, "Only this kind");
+
+  CLI11_PARSE(app, argc, argv);
+  if (quiet) log::set_level(log::Level::Warn);
+  try {
+    if (*run) return cmd_run(case_path, out, sets, threads);
+    if (*check) return cmd_check(case_path, sets);
+    if (*val) return cmd_validate(only, json, fast, list);
+    if (*sch) return cmd_schema(kind);
+  } catch (const std::exception& e) {
+    log::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

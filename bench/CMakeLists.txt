@@ -1,0 +1,1 @@
+# Benchmarks: timed runs of real cases (bench/*.toml) and Google Benchmark micro-benchmarks.

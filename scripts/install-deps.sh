@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs every dependency of uwblast from Debian 12 packages (run as root, or with sudo).
+# Nothing is downloaded at build time; this script is the one place that installs things.
+set -euo pipefail
+PKGS=(
+  build-essential cmake ninja-build pkg-config clang-format
+  libtomlplusplus-dev libcli11-dev libfmt-dev libeigen3-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libhypre-dev libopenmpi-dev openmpi-bin
+  python3 python3-matplotlib python3-numpy
+)
+[ "${UWBLAST_WITH_BROWSER:-0}" = 1 ] && PKGS+=(chromium)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""; [ "$(id -u)" = 0 ] || SUDO=sudo
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get install -y --no-install-recommends "${missing[@]}" || {
+    $SUDO apt-get update
+    $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+  }
+fi

@@ -1,0 +1,6 @@
+# Each folder is one library with a narrow interface; see README "Architecture".
+foreach(lib core dem fluid coupling scenario analysis)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
+    add_subdirectory(${lib})
+  endif()
+endforeach()

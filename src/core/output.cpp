@@ -1,0 +1,52 @@
+#include "uwblast/core/output.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "uwblast/core/error.hpp"
+
+namespace uwb::output {
+
+void atomic_write(const std::filesystem::path& path, const std::string& content) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  const auto tmp = path.string() + fmt::format(".tmp{}", ::getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw Error(fmt::format("cannot write '{}'", tmp));
+    f.write(content.data(), static_cast<std::streamsize>(content.size()));
+    f.flush();
+    if (!f) throw Error(fmt::format("write to '{}' failed (disk full?)", tmp));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw Error(fmt::format("cannot rename '{}' to '{}': {}", tmp, path.string(), ec.message()));
+}
+
+CsvSeries::CsvSeries(std::filesystem::path path, std::vector<std::string> columns)
+    : path_(std::move(path)), columns_(std::move(columns)) {}
+
+void CsvSeries::add(const std::vector<double>& row) {
+  if (row.size() != columns_.size())
+    throw Error(fmt::format("internal: CSV row of {} values for {} columns in '{}'", row.size(),
+                            columns_.size(), path_.string()));
+  rows_.push_back(row);
+}
+
+void CsvSeries::flush() const {
+  std::string s;
+  for (std::size_t i = 0; i < columns_.size(); ++i) s += (i ? "," : "") + columns_[i];
+  s += '\n';
+  for (auto& r : rows_) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i) s += ',';
+      s += fmt::format("{:.9g}", r[i]);
+    }
+    s += '\n';
+  }
+  atomic_write(path_, s);
+}
+
+}  // namespace uwb::output

@@ -1,0 +1,30 @@
+#pragma once
+// Result files. Everything is written atomically (to a temporary file, then renamed), so a
+// crash or a kill never leaves a half-written file behind, only the previous good one.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace uwb::output {
+
+/// Write `content` to `path` atomically; creates parent folders.
+void atomic_write(const std::filesystem::path& path, const std::string& content);
+
+/// A time series kept in memory and rewritten atomically on flush() (a CSV file).
+class CsvSeries {
+ public:
+  CsvSeries() = default;
+  CsvSeries(std::filesystem::path path, std::vector<std::string> columns);
+  void add(const std::vector<double>& row);  // one value per column
+  void flush() const;
+  std::size_t rows() const { return rows_.size(); }
+  const std::vector<std::string>& columns() const { return columns_; }
+  const std::vector<std::vector<double>>& data() const { return rows_; }
+
+ private:
+  std::filesystem::path path_;
+  std::vector<std::string> columns_;
+  std::vector<std::vector<double>> rows_;
+};
+
+}  // namespace uwb::output

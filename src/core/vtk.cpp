@@ -1,0 +1,113 @@
+#include "uwblast/core/vtk.hpp"
+
+#include <fmt/format.h>
+
+#include <cstring>
+
+#include "uwblast/core/error.hpp"
+#include "uwblast/core/output.hpp"
+
+namespace uwb::vtk {
+
+std::string base64(const void* data, std::size_t n) {
+  static const char* tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* p = static_cast<const unsigned char*>(data);
+  std::string out;
+  out.reserve((n + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < n; i += 3) {
+    unsigned v = (p[i] << 16) | (p[i + 1] << 8) | p[i + 2];
+    out += tbl[(v >> 18) & 63], out += tbl[(v >> 12) & 63], out += tbl[(v >> 6) & 63], out += tbl[v & 63];
+  }
+  if (i < n) {
+    unsigned v = p[i] << 16;
+    if (i + 1 < n) v |= p[i + 1] << 8;
+    out += tbl[(v >> 18) & 63], out += tbl[(v >> 12) & 63];
+    out += (i + 1 < n) ? tbl[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+namespace {
+// VTK "binary" inline format: a UInt32 byte count, then the data, base64 encoded together.
+template <class T>
+std::string encode(const std::vector<T>& v) {
+  std::vector<unsigned char> buf(4 + v.size() * sizeof(T));
+  const std::uint32_t n = static_cast<std::uint32_t>(v.size() * sizeof(T));
+  std::memcpy(buf.data(), &n, 4);
+  if (!v.empty()) std::memcpy(buf.data() + 4, v.data(), n);
+  return base64(buf.data(), buf.size());
+}
+
+std::string data_array(const Field& f, std::size_t expected) {
+  const std::size_t n = f.i32.empty() ? f.f32.size() : f.i32.size();
+  if (n != expected * static_cast<std::size_t>(f.components))
+    throw Error(fmt::format("internal: VTK field '{}' has {} values, expected {}", f.name, n,
+                            expected * f.components));
+  return fmt::format(
+      "<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"binary\">{}</DataArray>\n",
+      f.i32.empty() ? "Float32" : "Int32", f.name, f.components,
+      f.i32.empty() ? encode(f.f32) : encode(f.i32));
+}
+
+const char* kHeader =
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"{}\" version=\"1.0\" byte_order=\"LittleEndian\" "
+    "header_type=\"UInt32\">\n";
+}  // namespace
+
+Field Field::vector(std::string n, const std::vector<Vec3>& v) {
+  Field f{std::move(n), 3, {}, {}};
+  f.f32.reserve(3 * v.size());
+  for (auto& p : v) f.f32.insert(f.f32.end(), {float(p.x), float(p.y), float(p.z)});
+  return f;
+}
+
+void write_points(const std::filesystem::path& path, const std::vector<Vec3>& pts,
+                  const std::vector<Field>& fields) {
+  const std::size_t n = pts.size();
+  std::string s = fmt::format(fmt::runtime(kHeader), "UnstructuredGrid");
+  s += fmt::format("<UnstructuredGrid>\n<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n);
+  s += "<PointData>\n";
+  for (auto& f : fields) s += data_array(f, n);
+  s += "</PointData>\n<Points>\n";
+  std::vector<double> xyz;
+  xyz.reserve(3 * n);
+  for (auto& p : pts) xyz.insert(xyz.end(), {p.x, p.y, p.z});
+  s += "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">" + encode(xyz) +
+       "</DataArray>\n</Points>\n<Cells>\n";
+  std::vector<std::int32_t> conn(n), offs(n);
+  std::vector<std::uint8_t> types(n, 1);  // VTK_VERTEX
+  for (std::size_t i = 0; i < n; ++i) conn[i] = std::int32_t(i), offs[i] = std::int32_t(i + 1);
+  s += "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"binary\">" + encode(conn) + "</DataArray>\n";
+  s += "<DataArray type=\"Int32\" Name=\"offsets\" format=\"binary\">" + encode(offs) + "</DataArray>\n";
+  s += "<DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">" + encode(types) + "</DataArray>\n";
+  s += "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  output::atomic_write(path, s);
+}
+
+void write_rectilinear(const std::filesystem::path& path, const std::vector<double>& x,
+                       const std::vector<double>& y, const std::vector<double>& z,
+                       const std::vector<Field>& fields) {
+  const std::size_t nc = (x.size() - 1) * (y.size() - 1) * (z.size() - 1);
+  const std::string ext = fmt::format("0 {} 0 {} 0 {}", x.size() - 1, y.size() - 1, z.size() - 1);
+  std::string s = fmt::format(fmt::runtime(kHeader), "RectilinearGrid");
+  s += fmt::format("<RectilinearGrid WholeExtent=\"{0}\">\n<Piece Extent=\"{0}\">\n<CellData>\n", ext);
+  for (auto& f : fields) s += data_array(f, nc);
+  s += "</CellData>\n<Coordinates>\n";
+  for (auto* c : {&x, &y, &z})
+    s += "<DataArray type=\"Float64\" format=\"binary\">" + encode(*c) + "</DataArray>\n";
+  s += "</Coordinates>\n</Piece>\n</RectilinearGrid>\n</VTKFile>\n";
+  output::atomic_write(path, s);
+}
+
+void PvdSeries::add(double time, const std::string& file) {
+  entries_.emplace_back(time, file);
+  std::string s = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  for (auto& [t, f] : entries_)
+    s += fmt::format("<DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, f);
+  s += "</Collection>\n</VTKFile>\n";
+  output::atomic_write(path_, s);
+}
+
+}  // namespace uwb::vtk

@@ -1,0 +1,14 @@
+// The list of case kinds. A new scenario adds one line here.
+#include "uwblast/scenario/kind.hpp"
+#include "uwblast/scenario/kinds.hpp"
+
+namespace uwb::scenario {
+
+const std::vector<Kind>& all_kinds() {
+  static const std::vector<Kind> kinds = {
+      bubble_kind(),
+  };
+  return kinds;
+}
+
+}  // namespace uwb::scenario

@@ -1,0 +1,20 @@
+# Unit tests (GoogleTest) per library, plus the fast verification cases through the CLI.
+add_executable(uwblast_tests test_config.cpp test_output.cpp test_validation.cpp)
+target_link_libraries(uwblast_tests PRIVATE uwblast_scenario GTest::gtest_main)
+target_compile_definitions(uwblast_tests PRIVATE UWBLAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(uwblast_tests DISCOVERY_TIMEOUT 60)
+
+set(UWB $<TARGET_FILE:uwblast>)
+add_test(NAME cli.check_bad_case COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
+         -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_case.toml
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_case.cmake)
+add_test(NAME cli.validate_json COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/validate.json
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_json.cmake)
+add_test(NAME cli.run_bubble COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DCASE=${PROJECT_SOURCE_DIR}/cases/bubble.toml
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_bubble -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake)
+add_test(NAME docs.case_reference_in_sync COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
+         -DDOC=${PROJECT_SOURCE_DIR}/docs/case-reference.md -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_in_sync.cmake)
+# The fast verification cases, one CTest per library prefix.
+foreach(prefix fluid)
+  add_test(NAME validate.${prefix} COMMAND ${UWB} validate --fast --only ${prefix})
+endforeach()

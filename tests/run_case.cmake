@@ -1,0 +1,13 @@
+# `uwblast run CASE --out DIR` succeeds and writes DIR/summary.json with the kind's keys.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${UWB} run ${CASE} --out ${OUT} --threads 1 RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "run failed (${rc})")
+endif()
+file(READ ${OUT}/summary.json j)
+foreach(k kind wall_s ${KEYS})
+  string(JSON v ERROR_VARIABLE e GET "${j}" ${k})
+  if(e)
+    message(FATAL_ERROR "summary.json lacks '${k}'")
+  endif()
+endforeach()
