@@ -1,3 +1,3 @@
-add_library(uwblast_fluid rayleigh_plesset.cpp verification.cpp)
+add_library(uwblast_fluid grid.cpp rayleigh_plesset.cpp verification.cpp)
 target_include_directories(uwblast_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uwblast_fluid PUBLIC uwblast_core)
