@@ -1,12 +1,13 @@
 // uwblast: the command-line driver. Thin: parse arguments, load the case, dispatch.
-#include <CLI/CLI.hpp>
 #include <omp.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "registry.hpp"
+#include "uwblast/analysis/report.hpp"
 #include "uwblast/core/config.hpp"
 #include "uwblast/core/log.hpp"
 #include "uwblast/core/output.hpp"
@@ -37,7 +38,8 @@ int cmd_run(const std::string& path, std::string out, const std::vector<std::str
     c = scenario::load_case(path, sets);
   } catch (const config::ConfigError& e) {
     for (auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.format().c_str());
-    std::fprintf(stderr, "%s: %zu error(s); nothing was run\n", path.c_str(), e.diagnostics().size());
+    std::fprintf(stderr, "%s: %zu error(s); nothing was run\n", path.c_str(),
+                 e.diagnostics().size());
     return 2;
   }
   if (out.empty()) out = fs::path(path).stem().string();
@@ -55,11 +57,14 @@ int cmd_validate(const std::string& only, const std::string& json, bool fast, bo
   auto reg = app::validation_registry();
   auto cases = reg.select(only, fast);
   if (list) {
-    for (auto* c : cases) std::printf("%-32s %s%s\n", c->name.c_str(), c->description.c_str(), c->fast ? "" : " (slow)");
+    for (auto* c : cases)
+      std::printf("%-32s %s%s\n", c->name.c_str(), c->description.c_str(),
+                  c->fast ? "" : " (slow)");
     return 0;
   }
   if (cases.empty()) {
-    std::fprintf(stderr, "no verification case matches '%s'; see `uwblast validate --list`\n", only.c_str());
+    std::fprintf(stderr, "no verification case matches '%s'; see `uwblast validate --list`\n",
+                 only.c_str());
     return 2;
   }
   std::vector<validation::Check> all;
@@ -81,7 +86,8 @@ int cmd_schema(const std::string& kind) {
   std::string md;
   for (auto& k : scenario::all_kinds()) {
     if (!kind.empty() && k.name != kind) continue;
-    md += config::to_markdown(scenario::case_schema(k), "kind = \"" + k.name + "\": " + k.help) + "\n";
+    md += config::to_markdown(scenario::case_schema(k), "kind = \"" + k.name + "\": " + k.help) +
+          "\n";
   }
   if (md.empty()) {
     std::fprintf(stderr, "unknown kind '%s'\n", kind.c_str());
@@ -121,6 +127,13 @@ int main(int argc, char** argv) {
   val->add_flag("--fast", fast, "Only the fast cases (the CTest set)");
   val->add_flag("--list", list, "List the cases and exit");
 
+  std::string report_dir;
+  auto* rep =
+      app.add_subcommand("report", "Write DIR/report.html (figures + measured vs simulated)");
+  rep->add_option("dir", report_dir, "Output folder of a run")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+
   auto* sch = app.add_subcommand("schema", "Print the case-file reference (Markdown)");
   sch->add_option("--kind", kind, "Only this kind");
 
@@ -131,6 +144,11 @@ int main(int argc, char** argv) {
     if (*check) return cmd_check(case_path, sets);
     if (*val) return cmd_validate(only, json, fast, list);
     if (*sch) return cmd_schema(kind);
+    if (*rep) {
+      auto p = analysis::write_report(report_dir, analysis::paper_rows_0_8g());
+      std::printf("%s\n", p.c_str());
+      return 0;
+    }
   } catch (const std::exception& e) {
     log::error("{}", e.what());
     return 1;

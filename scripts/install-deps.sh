@@ -9,7 +9,8 @@ PKGS=(
   libhypre-dev libopenmpi-dev openmpi-bin
   python3 python3-matplotlib python3-numpy
 )
-[ "${UWBLAST_WITH_BROWSER:-0}" = 1 ] && PKGS+=(chromium)
+# chromium: the report test opens the HTML report in a headless browser
+PKGS+=(chromium)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,5 +1,5 @@
 # Unit tests (GoogleTest) per library, plus the fast verification cases through the CLI.
-add_executable(uwblast_tests test_config.cpp test_output.cpp test_validation.cpp)
+add_executable(uwblast_tests test_config.cpp test_output.cpp test_validation.cpp test_blast_parts.cpp)
 target_link_libraries(uwblast_tests PRIVATE uwblast_scenario GTest::gtest_main)
 target_compile_definitions(uwblast_tests PRIVATE UWBLAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(uwblast_tests DISCOVERY_TIMEOUT 60)
@@ -18,3 +18,8 @@ add_test(NAME docs.case_reference_in_sync COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
 foreach(prefix fluid)
   add_test(NAME validate.${prefix} COMMAND ${UWB} validate --fast --only ${prefix})
 endforeach()
+find_program(CHROMIUM NAMES chromium chromium-browser REQUIRED)
+add_test(NAME report.opens_in_browser COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DCHROMIUM=${CHROMIUM}
+         -DCASE=${PROJECT_SOURCE_DIR}/cases/bubble.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_bubble
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser.cmake)
+add_subdirectory(coupling)  # coupling unit tests

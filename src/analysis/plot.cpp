@@ -39,10 +39,15 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
 }
 
 bool plot_series(const SeriesPlot& p) {
-  std::vector<std::string> a = {"--csv", p.csv.string(), "--x", p.x, "--out", p.png.string(),
+  if (p.png.has_parent_path()) std::filesystem::create_directories(p.png.parent_path());
+  std::vector<std::string> a = {"--csv",    p.csv.string(),
+                                "--x",      p.x,
+                                "--out",    p.png.string(),
                                 "--xscale", fmt::format("{:g}", p.x_scale),
                                 "--yscale", fmt::format("{:g}", p.y_scale),
-                                "--xlabel", p.xlabel, "--ylabel", p.ylabel, "--title", p.title};
+                                "--xlabel", p.xlabel,
+                                "--ylabel", p.ylabel,
+                                "--title",  p.title};
   for (auto& y : p.y) a.insert(a.end(), {"--y", y});
   return run_plot_script("series.py", a);
 }

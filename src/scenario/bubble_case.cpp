@@ -54,7 +54,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
     if (s.t >= next) csv.add({s.t, s.R, s.Rdot, s.p_gas}), next += dt_out;
   csv.flush();
   analysis::plot_series({ctx.out_dir / "series" / "bubble.csv", "t_s", {"R_m"}, 1e3, 1e3,
-                         "time (ms)", "bubble radius (mm)", "Bubble radius", ctx.out_dir / "bubble_radius.png"});
+                         "time (ms)", "bubble radius (mm)", "Bubble radius", ctx.out_dir / "figures" / "bubble_radius.png"});
 
   const double V0 = 4.0 / 3.0 * M_PI * std::pow(p.R0, 3);
   const double E = p.p_gas0 * V0 / (p.gamma - 1);

@@ -1,0 +1,83 @@
+#include "uwblast/analysis/pile.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace uwb::analysis {
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double r = p / 100.0 * double(v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(std::floor(r));
+  if (i + 1 >= v.size()) return v.back();
+  return v[i] + (r - double(i)) * (v[i + 1] - v[i]);
+}
+
+PileStats pile_stats(const std::vector<Vec3>& init, const std::vector<Vec3>& fin,
+                     const std::vector<int>& layer, double x_front, double y_axis,
+                     double moved_threshold) {
+  PileStats s;
+  s.blocks_total = int(init.size());
+  std::vector<double> throws, lateral;
+  std::array<double, 3> sum{};
+  std::array<int, 3> count{};
+  double max_throw = 0;
+  for (std::size_t i = 0; i < init.size(); ++i) {
+    const double th = std::max(0.0, fin[i].x - x_front);
+    max_throw = std::max(max_throw, fin[i].x - x_front);
+    const int l = std::clamp(layer[i], 0, 2);
+    sum[l] += th, ++count[l];
+    if (norm(fin[i] - init[i]) > moved_threshold) {
+      ++s.blocks_moved;
+      throws.push_back(th);
+      lateral.push_back(std::fabs(fin[i].y - y_axis));
+    }
+  }
+  s.max_throw_mm = max_throw * 1e3;
+  s.throw_p50_mm = throws.empty() ? 0 : percentile(throws, 50) * 1e3;
+  s.throw_p90_mm = throws.empty() ? 0 : percentile(throws, 90) * 1e3;
+  s.lateral_spread_p90_mm = lateral.empty() ? 0 : percentile(lateral, 90) * 1e3;
+  for (int l = 0; l < 3; ++l) s.layer_mean_throw_mm[l] = count[l] ? sum[l] / count[l] * 1e3 : 0;
+  return s;
+}
+
+MotionTracker::MotionTracker(std::vector<int> front, std::vector<int> top,
+                             std::vector<Vec3> initial, double rest_speed)
+    : front_(std::move(front)),
+      top_(std::move(top)),
+      initial_(std::move(initial)),
+      rest_speed_(rest_speed) {}
+
+void MotionTracker::sample(double t, const std::vector<Vec3>& pos, const std::vector<Vec3>& vel) {
+  auto mean = [&](const std::vector<int>& g, auto f) {
+    double s = 0;
+    for (int i : g) s += f(i);
+    return g.empty() ? 0.0 : s / double(g.size());
+  };
+  Row r;
+  r.t = t;
+  r.vx_front = mean(front_, [&](int i) { return vel[i].x; });
+  r.vz_top = mean(top_, [&](int i) { return vel[i].z; });
+  r.rise_top = mean(top_, [&](int i) { return pos[i].z - initial_[i].z; });
+  int moving = 0;
+  for (auto& v : vel) moving += norm(v) > rest_speed_;
+  r.moving = moving;
+  if (rows_.empty() || r.vx_front > peak_vx_) peak_vx_ = r.vx_front, t_peak_vx_ = t;
+  if (rows_.empty() || r.vz_top > peak_vz_) peak_vz_ = r.vz_top, t_peak_vz_ = t;
+  if (rows_.empty() || r.rise_top > max_rise_) max_rise_ = r.rise_top, t_max_rise_ = t;
+  rows_.push_back(r);
+}
+
+double MotionTracker::t_all_rest() const {
+  if (rows_.empty() || rows_.back().moving > 0) return NAN;
+  double t = rows_.front().t;
+  for (std::size_t i = rows_.size(); i-- > 0;)
+    if (rows_[i].moving > 0) {
+      t = rows_[i + 1].t;
+      break;
+    }
+  return t;
+}
+
+}  // namespace uwb::analysis

@@ -1,0 +1,108 @@
+#include "uwblast/analysis/report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "uwblast/core/error.hpp"
+#include "uwblast/core/output.hpp"
+#include "uwblast/core/vtk.hpp"
+
+namespace uwb::analysis {
+
+namespace fs = std::filesystem;
+
+std::vector<ReportRow> paper_rows_0_8g() {
+  return {{"peak horizontal velocity, front blocks", "peak_vx_front_mps", "m/s", 10.87, 9.77},
+          {"time of that peak", "t_peak_vx_front_ms", "ms", 4.6, 4.0},
+          {"peak vertical velocity, top blocks", "peak_vz_top_mps", "m/s", 9.26, 8.53},
+          {"time of that peak", "t_peak_vz_top_ms", "ms", 5.4, 6.0}};
+}
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+std::string esc(const std::string& s) {
+  std::string r;
+  for (char c : s)
+    r += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return r;
+}
+std::string num(double v) {
+  return std::isfinite(v) ? fmt::format("{:.4g}", v) : "–";
+}
+}  // namespace
+
+fs::path write_report(const fs::path& dir, const std::vector<ReportRow>& rows) {
+  const fs::path sp = dir / "summary.json";
+  if (!fs::exists(sp))
+    throw Error(fmt::format("report: '{}' not found (run the case first)", sp.string()));
+  nlohmann::json s = nlohmann::json::parse(slurp(sp));
+  std::string h =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>uwblast report: " +
+      esc(s.value("case", std::string("?"))) +
+      "</title>\n<style>"
+      "body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}"
+      "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
+      "td:first-child,th:first-child{text-align:left}figure{display:inline-block;margin:8px}"
+      "img{max-width:520px;border:1px solid #ddd}</style></head><body>\n";
+  h += fmt::format(
+      "<h1>uwblast run: {}</h1>\n<p>{} — kind <code>{}</code>, uwblast {}, {} thread(s), wall "
+      "{:.1f} s</p>\n",
+      esc(s.value("case", std::string("?"))), esc(s.value("title", std::string())),
+      esc(s.value("kind", std::string("?"))), esc(s.value("uwblast_version", std::string("?"))),
+      s.value("threads", 0), s.value("wall_s", 0.0));
+  if (!rows.empty()) {
+    h += "<h2>Measured against simulated</h2>\n<table><tr><th>quantity</th><th>experiment</th>"
+         "<th>reference simulation</th><th>uwblast</th><th>uwblast − "
+         "experiment</th><th>unit</th></tr>\n";
+    for (auto& r : rows) {
+      const double v = s.contains(r.summary_key) && s[r.summary_key].is_number()
+                           ? s[r.summary_key].get<double>()
+                           : NAN;
+      h += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+          esc(r.label), num(r.experiment), num(r.reference_sim), num(v), num(v - r.experiment),
+          esc(r.unit));
+    }
+    h += "</table>\n";
+  }
+  h += "<h2>Summary</h2>\n<table><tr><th>key</th><th>value</th></tr>\n";
+  for (auto& [k, v] : s.items())
+    h += fmt::format("<tr><td>{}</td><td>{}</td></tr>\n", esc(k),
+                     esc(v.is_string() ? v.get<std::string>() : v.dump()));
+  h += "</table>\n<h2>Figures</h2>\n";
+  std::vector<fs::path> figs;
+  if (fs::exists(dir / "figures"))
+    for (auto& e : fs::directory_iterator(dir / "figures"))
+      if (e.path().extension() == ".png") figs.push_back(e.path());
+  std::sort(figs.begin(), figs.end());
+  for (auto& f : figs) {
+    const std::string data = slurp(f);
+    h += fmt::format(
+        "<figure><img class=\"fig\" alt=\"{0}\" "
+        "src=\"data:image/png;base64,{1}\"><figcaption>{0}</figcaption></figure>\n",
+        esc(f.stem().string()), vtk::base64(data.data(), data.size()));
+  }
+  // A self-check a headless browser can read: every figure decoded, none broken.
+  h += fmt::format("<p id=\"figcheck\" data-expected=\"{}\">checking figures…</p>\n", figs.size());
+  h += "<script>window.addEventListener('load',function(){var "
+       "im=document.querySelectorAll('img.fig');"
+       "var bad=0;im.forEach(function(i){if(!i.complete||i.naturalWidth===0)bad++;});"
+       "document.getElementById('figcheck').textContent='figures loaded: '+(im.length-bad)+' of "
+       "'+im.length+"
+       "(bad?' BROKEN: '+bad:'');});</script>\n</body></html>\n";
+  const fs::path out = dir / "report.html";
+  output::atomic_write(out, h);
+  return out;
+}
+
+}  // namespace uwb::analysis

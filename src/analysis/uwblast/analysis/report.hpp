@@ -1,0 +1,23 @@
+#pragma once
+// One self-contained HTML page per run: the figures (embedded, so it opens from disk with no
+// server) and a table of measured against simulated values.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace uwb::analysis {
+
+/// A row of the comparison table: a summary.json key against a measured reference.
+struct ReportRow {
+  std::string label, summary_key, unit;
+  double experiment = 0, reference_sim = 0;  // NaN when none
+};
+
+/// Writes DIR/report.html from DIR/summary.json, DIR/figures/*.png and the rows; returns its path.
+std::filesystem::path write_report(const std::filesystem::path& dir,
+                                   const std::vector<ReportRow>& rows);
+
+/// The reference study's measured block velocities (../shared/validation/paper.md, 0.8 g).
+std::vector<ReportRow> paper_rows_0_8g();
+
+}  // namespace uwb::analysis

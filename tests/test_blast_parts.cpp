@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "uwblast/analysis/pile.hpp"
+#include "uwblast/core/error.hpp"
+#include "uwblast/scenario/blast/bench.hpp"
+#include "uwblast/scenario/blast/charge.hpp"
+
+using namespace uwb;
+using namespace uwb::scenario::blast;
+
+TEST(Charge, SpecOrdersOfMagnitude) {
+  // SPEC 2.3: 0.8 g of black powder holds 2.4 kJ and 0.34 g of gas.
+  Explosive bp;
+  auto s = charge_state(bp, 0.8e-3, 1.0, 1e-5, 1.0);
+  EXPECT_NEAR(s.energy, 2400.0, 1e-9);
+  EXPECT_NEAR(s.gas_mass, 0.344e-3, 1e-6);
+  EXPECT_NEAR(s.pressure, 0.25 * 2400.0 / 1e-5, 1e-3);
+  // Ideal gas closes: p = rho R T; molar mass of products 0.43 g / (0.27 L / 22.414 L/mol).
+  EXPECT_NEAR(s.pressure, s.density * s.gas_constant * s.temperature, 1e-6 * s.pressure);
+  EXPECT_NEAR(8.314462618 / s.gas_constant, 0.43e-3 / (0.27 / 22.414), 1e-9);
+  // Pores: the same gas in 40 % of the region is 2.5 times the pressure.
+  auto p = charge_state(bp, 0.8e-3, 1.0, 1e-5, 0.4);
+  EXPECT_NEAR(p.pressure / s.pressure, 2.5, 1e-12);
+  EXPECT_THROW(charge_state(bp, 0.8e-3, 1.0, 1e-5, 0.0), Error);
+}
+
+TEST(Bench, DefaultGeometryIsTheStudys) {
+  BenchGeometry g;
+  auto c = g.cavity_box();
+  EXPECT_NEAR(c.lo.x, 0.64, 1e-12);
+  EXPECT_NEAR(c.lo.y, 0.245, 1e-12);
+  EXPECT_NEAR(c.lo.z, 0.04, 1e-12);
+  EXPECT_NEAR(g.hole_axis().x, 0.695, 1e-12);
+  EXPECT_NEAR(g.stemming().lo.z, 0.08, 1e-12);
+  auto b = g.block_centres();
+  ASSERT_EQ(b.size(), 1331u);
+  EXPECT_NEAR(b.front().x, 0.645, 1e-12);
+  EXPECT_NEAR(b.back().z, 0.145, 1e-12);
+  int per_layer[3] = {0, 0, 0};
+  for (auto& p : b) ++per_layer[layer_of(g, p)];
+  EXPECT_EQ(per_layer[0], 4 * 121);  // centres 5..35 mm above the cavity floor
+  EXPECT_EQ(per_layer[1], 3 * 121);
+  EXPECT_EQ(per_layer[2], 4 * 121);
+  GroupSelection s;
+  auto f = front_group(g, s, b);
+  auto t = top_group(g, s, b);
+  EXPECT_EQ(f.size(), 3u * 4u);  // 3 columns around the axis' y, 4 layers at the charge height
+  EXPECT_EQ(t.size(), 9u);
+  for (int i : f) EXPECT_NEAR(b[i].x, 0.745, 1e-12);
+  for (int i : t) EXPECT_NEAR(b[i].z, 0.145, 1e-12);
+  g.cut_hole = true;
+  EXPECT_EQ(g.block_centres().size(), 1331u - 11u);
+  EXPECT_NEAR(g.charge_region_volume(), M_PI * 0.015 * 0.015 * 0.04, 1e-15);
+}
+
+TEST(Pile, Statistics) {
+  EXPECT_DOUBLE_EQ(analysis::percentile({1, 2, 3, 4, 5}, 50), 3);
+  EXPECT_DOUBLE_EQ(analysis::percentile({0, 10}, 90), 9);
+  std::vector<Vec3> init = {{0.7, 0.3, 0.1}, {0.74, 0.3, 0.1}, {0.7, 0.3, 0.05}};
+  std::vector<Vec3> fin = {{0.7, 0.3, 0.1}, {0.84, 0.32, 0.01}, {0.76, 0.29, 0.01}};
+  auto s = analysis::pile_stats(init, fin, {2, 2, 0}, 0.75, 0.3);
+  EXPECT_EQ(s.blocks_moved, 2);
+  EXPECT_NEAR(s.max_throw_mm, 90, 1e-9);
+  EXPECT_NEAR(s.throw_p50_mm, 50, 1e-9);
+  EXPECT_NEAR(s.layer_mean_throw_mm[2], 45, 1e-9);
+  EXPECT_NEAR(s.layer_mean_throw_mm[0], 10, 1e-9);
+  EXPECT_NEAR(s.lateral_spread_p90_mm, 19, 1e-9);
+}
+
+TEST(Pile, MotionTrackerPeaksAndRest) {
+  analysis::MotionTracker m({0}, {1}, {{0, 0, 0}, {0, 0, 0}}, 0.01);
+  for (int i = 0; i <= 100; ++i) {
+    const double t = i * 1e-3;
+    const double v = t < 0.05 ? std::sin(M_PI * t / 0.05) : 0.0;  // peak 1 at 25 ms
+    m.sample(t, {{0, 0, 0}, {0, 0, v * 0.01}}, {{2 * v, 0, 0}, {0, 0, v}});
+  }
+  EXPECT_NEAR(m.peak_vx_front(), 2.0, 1e-12);
+  EXPECT_NEAR(m.t_peak_vx_front(), 0.025, 1e-12);
+  EXPECT_NEAR(m.t_peak_vz_top(), 0.025, 1e-12);
+  EXPECT_NEAR(m.t_all_rest(), 0.05, 1e-12);
+}
