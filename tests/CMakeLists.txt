@@ -22,4 +22,9 @@ find_program(CHROMIUM NAMES chromium chromium-browser REQUIRED)
 add_test(NAME report.opens_in_browser COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DCHROMIUM=${CHROMIUM}
          -DCASE=${PROJECT_SOURCE_DIR}/cases/bubble.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_bubble
          -P ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser.cmake)
-add_subdirectory(coupling)  # coupling unit tests
+# Per-library unit tests live in tests/<lib>/ (each folder has its own CMakeLists.txt).
+foreach(lib dem fluid coupling scenario)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
+    add_subdirectory(${lib})
+  endif()
+endforeach()
