@@ -1,0 +1,118 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "uwblast/core/error.hpp"
+#include "uwblast/coupling/forces.hpp"
+
+using namespace uwb;
+using namespace uwb::coupling;
+
+namespace {
+const double rho = 998, mu = 1e-3;
+DragInput input(double d, double eps, Vec3 slip) {
+  return {d, M_PI / 6 * d * d * d, rho, mu, eps, slip};
+}
+}  // namespace
+
+TEST(Drag, DallavalleIsTheStudysEquation) {
+  auto law = make_drag("dallavalle");
+  const double d = 0.0124;
+  for (double speed : {1e-4, 0.01, 0.3, 5.0}) {
+    const double re = rho * d * speed / mu;
+    const double expect = M_PI * d * d / 8 * dallavalle_cd(re) * rho * speed * speed;
+    EXPECT_NEAR(law->beta(input(d, 0.5, {0, 0, speed})) * speed, expect, 1e-12 * expect);
+  }
+  // Finite as the slip vanishes (no 0/0): the Stokes-like limit.
+  EXPECT_NEAR(law->beta(input(d, 1, {})), M_PI * d * d / 8 * rho * 23.04 * mu / (rho * d), 1e-15);
+}
+
+TEST(Drag, DiFeliceReducesToDallavalleInClearFluidAndRisesInAPack) {
+  auto df = make_drag("di_felice"), dv = make_drag("dallavalle");
+  const auto in1 = input(0.01, 1.0, {0.2, 0, 0});
+  EXPECT_NEAR(df->beta(in1), dv->beta(in1), 1e-15);
+  const double re = 0.4 * rho * 0.01 * 0.2 / mu;
+  const auto in = input(0.01, 0.4, {0.2, 0, 0});
+  const double expect =
+      M_PI * 1e-4 / 8 * rho * dallavalle_cd(re) * 0.2 * std::pow(0.4, 2 - di_felice_chi(re));
+  EXPECT_NEAR(df->beta(in), expect, 1e-12 * expect);
+  // In a bed the single-particle law under-predicts the drag several times (4.5x here).
+  EXPECT_GT(df->beta(in), 4 * dv->beta(in));
+  EXPECT_NEAR(di_felice_chi(std::pow(10, 1.5)), 3.05, 1e-12);
+  EXPECT_NEAR(di_felice_chi(1e-12), 3.7, 1e-6);
+}
+
+// Fixed bed: the drag per volume of Ergun's branch is Ergun's pressure drop times eps
+// (form A: -eps grad p carries the rest) for the interstitial velocity U / eps.
+TEST(Drag, ErgunBranchGivesErgunsPressureDrop) {
+  auto law = make_drag("ergun_wen_yu");
+  const double d = 0.005, eps = 0.4, U = 0.01;  // superficial
+  const double V = M_PI / 6 * d * d * d;
+  const double beta = law->beta(input(d, eps, {0, 0, U / eps}));
+  const double n_per_volume = (1 - eps) / V;
+  const double drag_per_volume = n_per_volume * beta * U / eps;
+  const double ergun = 150 * mu * (1 - eps) * (1 - eps) * U / (eps * eps * eps * d * d) +
+                       1.75 * rho * (1 - eps) * U * U / (eps * eps * eps * d);
+  EXPECT_NEAR(drag_per_volume, eps * ergun, 1e-10 * ergun);
+}
+
+TEST(Drag, WenYuAtEpsOneIsSchillerNaumann) {
+  auto law = make_drag("ergun_wen_yu");
+  const double d = 0.002, speed = 0.05, re = rho * d * speed / mu;
+  const double cd = 24 / re * (1 + 0.15 * std::pow(re, 0.687));
+  const double expect = M_PI * d * d / 8 * cd * rho * speed;
+  EXPECT_NEAR(law->beta(input(d, 1.0, {speed, 0, 0})), expect, 1e-12 * expect);
+}
+
+TEST(Lift, RotationalShearIsConsistentEq5) {
+  auto lift = make_lift("rotational_shear");
+  const double d = 0.01;
+  // A block spinning about +y moving along +x in still water (slip -x): the Magnus force
+  // pi/8 rho d^3 omega x v points along +y x +x = -z.
+  const Vec3 F = lift->force({d, rho, mu, {-1, 0, 0}, {0, -10, 0}});
+  EXPECT_NEAR(F.z, -M_PI / 8 * rho * d * d * d * 10, 1e-15);
+  EXPECT_NEAR(F.x, 0, 1e-18);
+  EXPECT_EQ(norm(make_lift("none")->force({d, rho, mu, {-1, 0, 0}, {0, -10, 0}})), 0);
+}
+
+TEST(Torque, StokesLimitAndContinuityAtRe32) {
+  auto tq = make_torque("rotational_drag");
+  const double d = 0.01;
+  const Vec3 T = tq->torque({d, rho, mu, {}, {0, 0, 1e-3}});
+  EXPECT_NEAR(T.z, 8 * M_PI * mu * std::pow(d / 2, 3) * 1e-3, 1e-18);
+  const double w32 = 32 * mu / (rho * d * d);
+  const double lo = tq->torque({d, rho, mu, {}, {0, 0, w32 * (1 - 1e-9)}}).z;
+  const double hi = tq->torque({d, rho, mu, {}, {0, 0, w32 * (1 + 1e-9)}}).z;
+  EXPECT_NEAR(hi / lo, 1.0, 2e-3);  // 64 pi / 32 = 6.283 vs 12.9/sqrt(32) + 128.4/32 = 6.293
+}
+
+TEST(Presets, PaperIsTheStudysSetAndFullOurs) {
+  const auto p = preset("paper");
+  EXPECT_EQ(p.drag, "dallavalle");
+  EXPECT_EQ(p.pressure, "buoyancy");
+  EXPECT_EQ(p.lift, "rotational_shear");
+  EXPECT_FALSE(p.added_mass);
+  EXPECT_EQ(p.torque, "none");
+  const auto f = preset("full");
+  EXPECT_EQ(f.drag, "di_felice");
+  EXPECT_EQ(f.pressure, "pressure_gradient");
+  EXPECT_TRUE(f.added_mass);
+  EXPECT_DOUBLE_EQ(f.added_mass_coefficient, 0.5);
+  EXPECT_THROW(preset("fancy"), Error);
+}
+
+TEST(Presets, BuoyancyAndPressureGradientTogetherIsAnError) {
+  EXPECT_THROW(with_forces(preset("full"), {"drag", "buoyancy", "pressure_gradient"}), Error);
+  try {
+    with_forces(preset("full"), {"buoyancy", "pressure_gradient"});
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("choose one"), std::string::npos);
+  }
+  const auto f = with_forces(preset("full"), {"drag", "buoyancy"});
+  EXPECT_EQ(f.pressure, "buoyancy");
+  EXPECT_EQ(f.lift, "none");
+  EXPECT_FALSE(f.added_mass);
+  EXPECT_EQ(f.drag, "di_felice");
+  EXPECT_THROW(with_forces(preset("full"), {"magnus"}), Error);
+  EXPECT_THROW(make_drag("stokes"), Error);
+}
