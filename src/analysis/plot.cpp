@@ -28,7 +28,10 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
   std::string py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   if (const char* e = std::getenv("UWBLAST_PYTHON")) py = e;
   std::string cmd = quote(py) + " " + quote(path.string());
-  for (auto& a : args) cmd += " " + quote(a);
+  for (auto& a : args) {
+    cmd += ' ';
+    cmd += quote(a);
+  }
   cmd += " 2>&1";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {
