@@ -41,12 +41,11 @@ BubbleResult integrate_bubble(const BubbleParams& p, double t_end, double rtol,
   // Dormand–Prince 5(4) coefficients.
   static constexpr double c2 = 1. / 5, c3 = 3. / 10, c4 = 4. / 5, c5 = 8. / 9;
   static constexpr double a21 = 1. / 5, a31 = 3. / 40, a32 = 9. / 40, a41 = 44. / 45,
-                          a42 = -56. / 15, a43 = 32. / 9, a51 = 19372. / 6561,
-                          a52 = -25360. / 2187, a53 = 64448. / 6561, a54 = -212. / 729,
-                          a61 = 9017. / 3168, a62 = -355. / 33, a63 = 46732. / 5247,
-                          a64 = 49. / 176, a65 = -5103. / 18656, a71 = 35. / 384,
-                          a73 = 500. / 1113, a74 = 125. / 192, a75 = -2187. / 6784,
-                          a76 = 11. / 84;
+                          a42 = -56. / 15, a43 = 32. / 9, a51 = 19372. / 6561, a52 = -25360. / 2187,
+                          a53 = 64448. / 6561, a54 = -212. / 729, a61 = 9017. / 3168,
+                          a62 = -355. / 33, a63 = 46732. / 5247, a64 = 49. / 176,
+                          a65 = -5103. / 18656, a71 = 35. / 384, a73 = 500. / 1113,
+                          a74 = 125. / 192, a75 = -2187. / 6784, a76 = 11. / 84;
   static constexpr double e1 = 71. / 57600, e3 = -71. / 16695, e4 = 71. / 1920,
                           e5 = -17253. / 339200, e6 = 22. / 525, e7 = -1. / 40;
   (void)c2, (void)c3, (void)c4, (void)c5;
@@ -76,7 +75,8 @@ BubbleResult integrate_bubble(const BubbleParams& p, double t_end, double rtol,
     const State k7 = rhs(p, yn);
     double err = 0;
     for (int i = 0; i < 2; ++i) {
-      const double e = h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
+      const double e =
+          h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
       const double sc = rtol * (std::fabs(y[i]) + std::fabs(yn[i])) * 0.5 +
                         rtol * (i == 0 ? p.R0 * 1e-6 : p.R0 / tscale * 1e-6);
       err = std::max(err, std::fabs(e) / sc);

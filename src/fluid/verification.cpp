@@ -39,7 +39,10 @@ std::vector<Check> rayleigh_plesset_checks() {
 
 }  // namespace
 
+void register_flow_validation(validation::Registry& reg);  // verification_flow.cpp
+
 void register_validation(validation::Registry& reg) {
+  register_flow_validation(reg);
   reg.add({"fluid.rayleigh_plesset", "bubble ODE against Rayleigh collapse and energy balance",
            true, rayleigh_plesset_checks});
 }

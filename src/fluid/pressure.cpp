@@ -1,0 +1,111 @@
+#include "uwblast/fluid/pressure.hpp"
+
+#include <HYPRE_struct_ls.h>
+#include <mpi.h>
+
+#include <cstdlib>
+
+#include "uwblast/core/error.hpp"
+
+namespace uwb::fluid {
+
+void ensure_mpi() {
+  int init = 0;
+  MPI_Initialized(&init);
+  if (init) return;
+  MPI_Init(nullptr, nullptr);
+  HYPRE_Init();
+  std::atexit([] {
+    int fin = 0;
+    MPI_Finalized(&fin);
+    if (!fin) HYPRE_Finalize(), MPI_Finalize();
+  });
+}
+
+struct PressureSolver::Impl {
+  HYPRE_StructGrid grid{};
+  HYPRE_StructStencil stencil{};
+  HYPRE_StructMatrix A{};
+  HYPRE_StructVector b{}, x{};
+  HYPRE_Int lo[3]{}, hi[3]{};
+  HYPRE_Int entries[kStencil]{0, 1, 2, 3, 4, 5, 6};
+  double tol = 1e-9;
+  int max_iter = 200, relax = 2;
+  bool assembled = false;
+};
+
+PressureSolver::PressureSolver(int nx, int ny, int nz, double rel_tol, int max_iter, int relax)
+    : impl_(new Impl) {
+  ensure_mpi();
+  auto& m = *impl_;
+  m.tol = rel_tol, m.max_iter = max_iter, m.relax = relax;
+  m.hi[0] = nx - 1, m.hi[1] = ny - 1, m.hi[2] = nz - 1;
+  HYPRE_StructGridCreate(MPI_COMM_WORLD, 3, &m.grid);
+  HYPRE_StructGridSetExtents(m.grid, m.lo, m.hi);
+  HYPRE_StructGridAssemble(m.grid);
+  HYPRE_StructStencilCreate(3, kStencil, &m.stencil);
+  const HYPRE_Int off[kStencil][3] = {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0},
+                                      {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+  for (int e = 0; e < kStencil; ++e)
+    HYPRE_StructStencilSetElement(m.stencil, e, const_cast<HYPRE_Int*>(off[e]));
+  HYPRE_StructMatrixCreate(MPI_COMM_WORLD, m.grid, m.stencil, &m.A);
+  HYPRE_StructMatrixInitialize(m.A);
+  HYPRE_StructVectorCreate(MPI_COMM_WORLD, m.grid, &m.b);
+  HYPRE_StructVectorCreate(MPI_COMM_WORLD, m.grid, &m.x);
+  HYPRE_StructVectorInitialize(m.b);
+  HYPRE_StructVectorInitialize(m.x);
+}
+
+PressureSolver::~PressureSolver() {
+  auto& m = *impl_;
+  HYPRE_StructVectorDestroy(m.x);
+  HYPRE_StructVectorDestroy(m.b);
+  HYPRE_StructMatrixDestroy(m.A);
+  HYPRE_StructStencilDestroy(m.stencil);
+  HYPRE_StructGridDestroy(m.grid);
+  delete impl_;
+}
+
+bool PressureSolver::solve(const std::vector<double>& coeffs, const std::vector<double>& rhs,
+                           std::vector<double>& x, int& iterations, double& rel_residual) {
+  auto& m = *impl_;
+  HYPRE_StructMatrixSetBoxValues(m.A, m.lo, m.hi, kStencil, m.entries,
+                                 const_cast<double*>(coeffs.data()));
+  HYPRE_StructMatrixAssemble(m.A);
+  HYPRE_StructVectorSetBoxValues(m.b, m.lo, m.hi, const_cast<double*>(rhs.data()));
+  HYPRE_StructVectorSetBoxValues(m.x, m.lo, m.hi, x.data());
+  HYPRE_StructVectorAssemble(m.b);
+  HYPRE_StructVectorAssemble(m.x);
+
+  // The coefficients change every step (density, dt), so the multigrid hierarchy is rebuilt;
+  // the hypre objects above are reused.
+  HYPRE_StructSolver pcg, pfmg;
+  HYPRE_StructPCGCreate(MPI_COMM_WORLD, &pcg);
+  HYPRE_StructPCGSetTol(pcg, m.tol);
+  HYPRE_StructPCGSetMaxIter(pcg, m.max_iter);
+  HYPRE_StructPCGSetTwoNorm(pcg, 1);
+  HYPRE_StructPCGSetRelChange(pcg, 0);
+  HYPRE_StructPFMGCreate(MPI_COMM_WORLD, &pfmg);
+  HYPRE_StructPFMGSetMaxIter(pfmg, 1);
+  HYPRE_StructPFMGSetTol(pfmg, 0.0);
+  HYPRE_StructPFMGSetZeroGuess(pfmg);
+  HYPRE_StructPFMGSetRAPType(pfmg, 0);
+  HYPRE_StructPFMGSetRelaxType(pfmg, m.relax);
+  HYPRE_StructPFMGSetNumPreRelax(pfmg, 1);
+  HYPRE_StructPFMGSetNumPostRelax(pfmg, 1);
+  HYPRE_StructPFMGSetSkipRelax(pfmg, 0);
+  HYPRE_StructPCGSetPrecond(pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg);
+  HYPRE_StructPCGSetup(pcg, m.A, m.b, m.x);
+  HYPRE_StructPCGSolve(pcg, m.A, m.b, m.x);
+  HYPRE_Int it = 0;
+  HYPRE_StructPCGGetNumIterations(pcg, &it);
+  HYPRE_StructPCGGetFinalRelativeResidualNorm(pcg, &rel_residual);
+  HYPRE_StructPFMGDestroy(pfmg);
+  HYPRE_StructPCGDestroy(pcg);
+  HYPRE_ClearAllErrors();
+  iterations = it;
+  HYPRE_StructVectorGetBoxValues(m.x, m.lo, m.hi, x.data());
+  return rel_residual <= m.tol * 10 || it < m.max_iter;
+}
+
+}  // namespace uwb::fluid

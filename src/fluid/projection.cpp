@@ -1,0 +1,99 @@
+// Pressure projection with the gas compressibility (per cell, volume V, faces f of area A):
+//   eps kappa V (p - p^n)/dt + sum_f eps_f A_f (u*_f - beta_f grad_f p) + V deps/dt = 0,
+// a symmetric positive definite 7-point system (the outlet faces are Dirichlet at h/2) solved
+// by hypre; then u_f = u*_f - beta_f grad_f p.
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "uwblast/core/error.hpp"
+#include "uwblast/fluid/pressure.hpp"
+#include "uwblast/fluid/solver.hpp"
+
+namespace uwb::fluid {
+
+void Solver::project(double dt) {
+  const std::size_t nc = grid_.cells();
+  constexpr int S = PressureSolver::kStencil;
+  auto& coeffs = coeffs_;  // sized once; every entry is rewritten below
+  if (coeffs.size() != nc * S) coeffs.assign(nc * S, 0.0);
+  auto& rhs = work_;
+  const double p_top = par_.p_atm + par_.gauge_pressure;
+  const std::size_t cst[3] = {1, std::size_t(nx_), std::size_t(nx_) * ny_};
+  p_old_ = p_;
+  for (int k = 0; k < nz_; ++k)
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        double* a = &coeffs[c * S];
+        std::fill(a, a + S, 0.0);
+        if (solid_[c]) {
+          a[0] = 1, rhs[c] = p_[c];
+          continue;
+        }
+        const int ijk[3] = {i, j, k};
+        const double V = grid_.volume(i, j, k);
+        double diag = eps_[c] * kappa_[c] * V / dt;
+        double b = diag * p_[c] - V * (eps_[c] - eps_old_[c]) / dt;  // deps/dt after the clip
+        for (int d = 0; d < 3; ++d) {
+          const double A = V / h_[d][ijk[d]];
+          const int n = grid_.n(d);
+          for (int s = 0; s < 2; ++s) {  // s = 0: lower face, 1: upper face
+            const int fid = ijk[d] + s;
+            int fijk[3] = {i, j, k};
+            fijk[d] = fid;
+            const std::size_t f = face_index(d, fijk[0], fijk[1], fijk[2]);
+            if (!open_[d][f]) continue;
+            const bool boundary = fid == 0 || fid == n;
+            const std::size_t nb = boundary ? c : (s ? c + cst[d] : c - cst[d]);
+            const double eps_f = 0.5 * (eps_[c] + eps_[nb]);
+            const double coef = eps_f * A * beta_[d][f] / dc_[d][fid];
+            diag += coef;
+            b -= (s ? 1.0 : -1.0) * eps_f * A * ustar_[d][f];  // outward flux of u*
+            if (boundary)
+              b += coef * p_top;
+            else
+              a[1 + 2 * d + s] = -coef;
+          }
+        }
+        a[0] = diag, rhs[c] = b;
+      }
+  int it = 0;
+  double res = 0;
+  const bool ok = psolve_->solve(coeffs, rhs, p_, it, res);
+  info_.pressure_iterations = it, info_.pressure_residual = res;
+  if (!ok)
+    throw Error(
+        fmt::format("fluid: pressure solve did not converge at t = {:.6g} s ({} iterations, "
+                    "relative residual {:.3g})",
+                    time_, it, res));
+  // Velocity correction on the open faces.
+  for (int d = 0; d < 3; ++d) {
+    const int n = grid_.n(d);
+    for (int k = 0; k < fn_[d][2]; ++k)
+      for (int j = 0; j < fn_[d][1]; ++j)
+        for (int i = 0; i < fn_[d][0]; ++i) {
+          const std::size_t f = face_index(d, i, j, k);
+          if (!open_[d][f]) {
+            uf_[d][f] = 0;
+            continue;
+          }
+          const int ijk[3] = {i, j, k};
+          const int id = ijk[d];
+          double pm, pp;
+          if (id == 0)
+            pm = p_top, pp = p_[grid_.index(i, j, k)];
+          else if (id == n) {
+            int c3[3] = {i, j, k};
+            c3[d] = n - 1;
+            pm = p_[grid_.index(c3[0], c3[1], c3[2])], pp = p_top;
+          } else {
+            const std::size_t c = grid_.index(i, j, k);
+            pm = p_[c - cst[d]], pp = p_[c];
+          }
+          uf_[d][f] = ustar_[d][f] - beta_[d][f] * (pp - pm) / dc_[d][id];
+        }
+  }
+}
+
+}  // namespace uwb::fluid

@@ -1,0 +1,188 @@
+#pragma once
+// Two-phase one-fluid VOF solver on the rectilinear grid: incompressible water and an
+// adiabatic ideal gas (two gases: the ambient air and the charge products, each with its own
+// gamma and gas constant), volume-averaged with a fluid fraction eps (Anderson–Jackson form A).
+//
+// Discretisation (docs/theory.md, "Fluid solver"):
+// - MAC staggering: p, alpha, eps, gas tag at cell centres; the interstitial velocity component
+//   u_d on the faces normal to axis d.
+// - Interface: directionally split conservative VOF (Weymouth & Yue 2010) with a 1D THINC
+//   reconstruction of the swept flux (Xiao, Honma & Kono 2005); sharp, bounded, conservative.
+// - Momentum (form A): eps rho Du/Dt = -eps grad p + div(eps tau) + eps rho g + S - K u,
+//   first-order upwind advection, explicit viscosity, K implicit.
+// - Projection with the gas compressibility (pressure-based, like compressibleInterFoam):
+//   eps kappa (p^{n+1}-p^n)/dt + div(eps u^{n+1}) + deps/dt = 0, kappa = alpha_g / (gamma p),
+//   a symmetric positive definite 7-point Helmholtz problem solved by hypre (Struct interface,
+//   PFMG-preconditioned PCG) through MPI.
+//
+// Coupling interface (for uwb::coupling): read grid(), velocity(), pressure(), pressure_gradient(),
+// density(), viscosity(), alpha(), solid(); write eps(), deps_dt(), particle_source(),
+// particle_drag() before calling step(). The particles' force on the fluid per unit volume is
+// S - K u_fluid (u the interstitial fluid velocity; S excludes the -V_p grad p buoyancy force of
+// form A, which the -eps grad p term already carries).
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "uwblast/core/vec3.hpp"
+#include "uwblast/fluid/grid.hpp"
+
+namespace uwb::fluid {
+
+/// An adiabatic ideal gas.
+struct Gas {
+  double gamma = 1.4;     // heat-capacity ratio
+  double R_gas = 287.05;  // specific gas constant, J/(kg K)
+};
+
+enum class Boundary { Wall, Symmetry, PressureOutlet };
+
+/// Axis-aligned box [lo, hi].
+struct Box {
+  Vec3 lo, hi;
+};
+
+/// A high-pressure region of charge gas at t = 0.
+struct GasRegion {
+  enum class Shape { Sphere, Cylinder, Box } shape = Shape::Sphere;
+  Vec3 center;
+  double radius = 0.01;         // sphere, cylinder
+  double height = 0.02;         // cylinder (axis along z)
+  Vec3 size{0.02, 0.02, 0.02};  // box edge lengths
+  double pressure = 1e6;        // Pa
+  double temperature = 578;     // K (sets the gas density p / (R T))
+};
+
+struct FluidParams {
+  double rho_water = 998.0, mu_water = 1.0e-3, mu_gas = 1.8e-5;
+  Gas air{1.4, 287.05};       // the ambient gas
+  Gas charge{1.25, 287.05};   // the explosion products (gas regions)
+  double T_air = 293.15;      // K, sets the ambient air density
+  double p_atm = 1.01325e5;   // Pa, at the pressure outlet
+  double gauge_pressure = 0;  // Pa, added at the outlet (emulates deeper water)
+  Vec3 gravity{0, 0, -9.81};
+  // Boundaries of the faces -x, +x, -y, +y, -z, +z.
+  std::array<Boundary, 6> boundary{Boundary::Wall, Boundary::Wall, Boundary::Wall,
+                                   Boundary::Wall, Boundary::Wall, Boundary::PressureOutlet};
+  double water_level = 0.0;      // water below this z at t = 0 (whole cells and fractions)
+  std::vector<Box> water_boxes;  // further water at t = 0 (e.g. a dam-break column)
+  std::vector<Box> obstacles;    // solid: cells whose centre lies inside
+  std::vector<GasRegion> gas_regions;
+  bool hydrostatic_init = true;  // start from hydrostatic pressure (else uniform outlet pressure)
+  double cfl = 0.4;              // convective Courant number (split VOF needs < 0.5)
+  double dt_max = 5e-5;          // the configured step, s
+  double dt_min = 1e-9;          // below this the run stops with an error
+  double max_gas_pressure_change =
+      0.05;                    // relative change of gas pressure per step (bubble dynamics)
+  double thinc_beta = 3.5;     // interface sharpness of the THINC reconstruction
+  double pressure_tol = 1e-9;  // relative residual of the pressure solve
+  int pressure_max_iter = 200;
+  int pfmg_relax = 2;     // hypre PFMG relaxation: 1 weighted Jacobi, 2 red/black Gauss–Seidel
+  double eps_min = 0.05;  // lower clip of the fluid fraction
+};
+
+/// Diagnostics of the last step.
+struct StepInfo {
+  double dt = 0;
+  int pressure_iterations = 0;
+  double pressure_residual = 0;
+  double alpha_clipped = 0;  // water volume added/removed by clipping alpha to [0, 1], m^3
+  double max_speed = 0;
+};
+
+class PressureSolver;  // hypre wrapper (pressure.hpp)
+
+class Solver {
+ public:
+  Solver(Grid grid, FluidParams params);
+  ~Solver();
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  /// Advance one step of at most dt_max (and of params.dt_max); returns the dt taken.
+  double step(double dt_max);
+  double time() const { return time_; }
+  long long steps() const { return steps_; }
+  const StepInfo& last_step() const { return info_; }
+  const FluidParams& params() const { return par_; }
+  const Grid& grid() const { return grid_; }
+  Vec3 gravity() const { return par_.gravity; }
+
+  // ---- cell-centred read access (index Grid::index(i, j, k)) ----
+  std::vector<Vec3> velocity() const;  // interstitial velocity, face averages, m/s
+  Vec3 velocity(std::size_t cell) const;
+  const std::vector<double>& pressure() const { return p_; }  // absolute, Pa
+  Vec3 pressure_gradient(std::size_t cell) const;  // central differences of face gradients, Pa/m
+  const std::vector<double>& density() const { return rho_; }          // mixture, kg/m^3
+  const std::vector<double>& viscosity() const { return mu_; }         // mixture, Pa s
+  const std::vector<double>& alpha() const { return alpha_; }          // water volume fraction
+  const std::vector<double>& charge_fraction() const { return tag_; }  // charge gas / gas
+  const std::vector<std::uint8_t>& solid() const { return solid_; }
+  double gas_density(std::size_t cell) const;
+
+  // ---- face access (MAC): u_d on faces normal to d, face index fi + (n_d_x)(fj + ...)
+  const std::vector<double>& face_velocity(int axis) const { return uf_[axis]; }
+
+  // ---- coupling inputs (writable; defaults eps = 1, the rest 0) ----
+  std::vector<double>& eps() { return eps_; }  // fluid fraction, advanced by dt*deps_dt in step()
+  std::vector<double>& deps_dt() { return deps_dt_; }  // 1/s
+  std::vector<Vec3>& particle_source() { return S_; }  // explicit part S, N/m^3
+  std::vector<double>& particle_drag() { return K_; }  // implicit coefficient K, kg/(m^3 s)
+  const std::vector<double>& eps() const { return eps_; }
+
+  // ---- integrals ----
+  double water_volume() const;          // sum alpha eps V, m^3
+  double gas_volume() const;            // sum (1 - alpha) eps V over fluid cells, m^3
+  double charge_gas_volume() const;     // tagged bubble: sum c (1 - alpha) eps V
+  double charge_mean_pressure() const;  // gas-volume-weighted mean pressure of the tagged bubble
+  double alpha_min() const;
+  double alpha_max() const;
+
+  /// Set a uniform face velocity (tests): u_d = v[d] on every open face.
+  void set_uniform_velocity(const Vec3& v);
+
+ private:
+  void initialise();
+  void update_properties();
+  double choose_dt(double dt_cap) const;
+  void predict_momentum(double dt);
+  void project(double dt);
+  void advect_vof(double dt);
+  std::size_t face_count(int d) const;
+  std::size_t face_index(int d, int i, int j, int k) const {
+    return i + std::size_t(fn_[d][0]) * (j + std::size_t(fn_[d][1]) * k);
+  }
+  bool face_open(int d, int i, int j, int k) const;  // interior face between two fluid cells
+
+  Grid grid_;
+  FluidParams par_;
+  int nx_, ny_, nz_;
+  std::array<std::array<int, 3>, 3> fn_;   // face-grid dims per axis
+  std::array<std::vector<double>, 3> h_;   // cell widths per axis
+  std::array<std::vector<double>, 3> dc_;  // centre-to-centre distances at nodes (h/2 at the ends)
+  // cell fields
+  std::vector<double> alpha_, tag_, p_, p_old_, eps_old_, rho_, mu_, kappa_, eps_, deps_dt_, K_;
+  std::vector<Vec3> S_;
+  std::vector<std::uint8_t> solid_;
+  // face fields
+  std::array<std::vector<double>, 3> uf_, ustar_, beta_, flux_w_;
+  std::array<std::vector<std::uint8_t>, 3> open_;  // 1: velocity free, 0: fixed at zero
+  std::vector<double> q_, work_, gas_old_, coeffs_;
+  double rho_charge0_ = 1, p_charge0_ = 1, rho_air0_ = 1, p_air0_ = 1;
+  double time_ = 0, dt_prev_ = 0, last_gas_change_ = 0;
+  long long steps_ = 0;
+  int sweep_order_ = 0;
+  StepInfo info_;
+  std::unique_ptr<PressureSolver> psolve_;
+};
+
+/// Time of the first minimum after the first maximum of a series v(t) (parabolic fit at the
+/// extremum); 0 when there is none. Also returns the first maximum.
+struct Extrema {
+  double t_max = 0, v_max = 0, t_min = 0, v_min = 0;
+};
+Extrema first_max_then_min(const std::vector<double>& t, const std::vector<double>& v);
+
+}  // namespace uwb::fluid

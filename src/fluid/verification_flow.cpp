@@ -1,0 +1,175 @@
+// Verification of the flow solver: hydrostatic tank (with and without the bench), the
+// Martin & Moyce dam break, water-volume conservation, and the gas bubble against the
+// Rayleigh–Plesset ODE.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "uwblast/fluid/rayleigh_plesset.hpp"
+#include "uwblast/fluid/solver.hpp"
+#include "uwblast/fluid/verification.hpp"
+
+namespace uwb::fluid {
+namespace {
+
+using validation::Check;
+
+// The tank of SPEC section 1 at rest, started from a uniform pressure so that the projection
+// has to build the hydrostatic field itself.
+std::vector<Check> hydrostatic_checks(bool bench) {
+  const std::string pre = bench ? "fluid.obstacle_hydrostatic" : "fluid.hydrostatic";
+  FluidParams p;
+  p.water_level = 0.4;
+  p.hydrostatic_init = false;
+  p.dt_max = 5e-3;
+  if (bench) p.obstacles.push_back({{0.45, 0.2, 0.0}, {0.75, 0.4, 0.15}});
+  Solver s(Grid::uniform({0, 0, 0}, {1.2, 0.6, 0.6}, {60, 30, 30}), p);
+  while (s.time() < 0.5 - 1e-12) s.step(0.5 - s.time());
+  double umax = 0;
+  for (int d = 0; d < 3; ++d)
+    for (double u : s.face_velocity(d)) umax = std::max(umax, std::abs(u));
+  // Floor pressure: bottom cells (fluid, not under the bench) extrapolated by rho g h/2.
+  const auto& g = s.grid();
+  double sum = 0;
+  int cnt = 0;
+  for (int j = 0; j < g.ny(); ++j)
+    for (int i = 0; i < g.nx(); ++i) {
+      const std::size_t c = g.index(i, j, 0);
+      if (s.solid()[c]) continue;
+      sum += s.pressure()[c] + s.density()[c] * 9.81 * 0.5 * g.width(2, 0), ++cnt;
+    }
+  const double rho_air = p.p_atm / (p.air.R_gas * p.T_air);
+  const double ref = p.p_atm + p.rho_water * 9.81 * 0.4 + rho_air * 9.81 * 0.2;
+  return {Check::abs(pre + ".max_speed", umax, 0.0, 1e-3, "m/s"),
+          Check::rel(pre + ".floor_pressure", sum / cnt, ref, 1e-3, "Pa")};
+}
+
+// Martin & Moyce (1952), "An experimental study of the collapse of liquid columns on a rigid
+// horizontal plane", Phil. Trans. R. Soc. Lond. A 244, 312-324: surge front Z = x/a against
+// T = t sqrt(2 g / a) for the square column (n^2 = 1, a = 2.25 in), as digitised in the
+// SPH/VOF literature (e.g. Koshizuka & Oka 1996).
+constexpr double kMM_T[] = {0.43, 0.62, 0.80, 0.97, 1.14, 1.29, 1.45,
+                            1.62, 1.76, 1.93, 2.07, 2.24, 2.40};
+constexpr double kMM_Z[] = {1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33,
+                            2.56, 2.78, 3.00, 3.22, 3.44, 3.67};
+
+struct DamBreak {
+  std::vector<double> T, Z;
+  double v0 = 0, max_drift = 0, clipped = 0, amin = 1, amax = 0;
+};
+
+DamBreak run_dam_break() {
+  const double a = 0.05715, g0 = 9.81;
+  const double h = a / 16;
+  FluidParams p;
+  p.water_level = -1;
+  p.water_boxes.push_back({{0, -1, 0}, {a, 1, a}});
+  p.boundary = {Boundary::Wall,     Boundary::Wall, Boundary::Symmetry,
+                Boundary::Symmetry, Boundary::Wall, Boundary::PressureOutlet};
+  p.dt_max = 1e-3;
+  const int nx = int(std::lround(7 * a / h)), nz = int(std::lround(2.5 * a / h));
+  Solver s(Grid::uniform({0, 0, 0}, {nx * h, h, nz * h}, {nx, 1, nz}), p);
+  DamBreak r;
+  r.v0 = s.water_volume();
+  const double t_end = 2.5 / std::sqrt(2 * g0 / a);
+  const auto& gr = s.grid();
+  auto front = [&] {
+    int last = 0;
+    for (int i = 0; i < gr.nx(); ++i)
+      if (s.alpha()[gr.index(i, 0, 0)] >= 0.5) last = i;
+    double x = gr.node(0, last) + gr.width(0, last) * s.alpha()[gr.index(last, 0, 0)];
+    if (last + 1 < gr.nx()) x += gr.width(0, last + 1) * s.alpha()[gr.index(last + 1, 0, 0)];
+    return x;
+  };
+  while (s.time() < t_end) {
+    s.step(t_end - s.time() + 1e-12);
+    r.T.push_back(s.time() * std::sqrt(2 * g0 / a));
+    r.Z.push_back(front() / a);
+    r.max_drift = std::max(r.max_drift, std::abs(s.water_volume() - r.v0) / r.v0);
+    r.clipped += s.last_step().alpha_clipped;
+    r.amin = std::min(r.amin, s.alpha_min()), r.amax = std::max(r.amax, s.alpha_max());
+  }
+  return r;
+}
+
+double interp(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  auto it = std::lower_bound(x.begin(), x.end(), at);
+  if (it == x.begin()) return y.front();
+  if (it == x.end()) return y.back();
+  const std::size_t i = it - x.begin();
+  return y[i - 1] + (y[i] - y[i - 1]) * (at - x[i - 1]) / (x[i] - x[i - 1]);
+}
+
+std::vector<Check> dam_break_checks() {
+  const auto r = run_dam_break();
+  std::vector<Check> out;
+  for (std::size_t i = 0; i < std::size(kMM_T); ++i)
+    out.push_back(Check::rel(fmt::format("fluid.dam_break.front_T{:.2f}", kMM_T[i]),
+                             interp(r.T, r.Z, kMM_T[i]), kMM_Z[i], 0.10, "x/a"));
+  return out;
+}
+
+std::vector<Check> mass_checks() {
+  const auto r = run_dam_break();
+  return {Check::abs("fluid.mass_conservation.water_volume_drift", r.max_drift, 0, 1e-6, "-"),
+          Check::abs("fluid.mass_conservation.clipped_volume", r.clipped / r.v0, 0, 1e-6, "-"),
+          Check::abs("fluid.mass_conservation.alpha_min", r.amin, 0, 1e-6, "-"),
+          Check::abs("fluid.mass_conservation.alpha_max", r.amax, 1, 1e-6, "-")};
+}
+
+// A 10 bar air bubble (R0 = 20 mm) in a large water domain, one octant with three symmetry
+// planes, pressure outlets far away (graded grid), no gravity: first period and maximum radius
+// against the Rayleigh–Plesset ODE for the same gas volume, pressure and gamma.
+std::vector<Check> bubble_checks() {
+  const double R0 = 0.02, L = 0.6, h_fine = 0.004;
+  auto nodes = graded_nodes(0, L, 0.04, 0, 0.072, h_fine, 1.15);
+  FluidParams p;
+  p.water_level = 10;
+  p.gravity = {0, 0, 0};
+  p.p_atm = 1e5;
+  p.charge = {1.4, 287.05};
+  p.boundary = {Boundary::Symmetry,       Boundary::PressureOutlet, Boundary::Symmetry,
+                Boundary::PressureOutlet, Boundary::Symmetry,       Boundary::PressureOutlet};
+  GasRegion gr;
+  gr.shape = GasRegion::Shape::Sphere, gr.center = {0, 0, 0}, gr.radius = R0;
+  gr.pressure = 1e6, gr.temperature = 300;
+  p.gas_regions.push_back(gr);
+  p.dt_max = 2e-5;
+  Solver s(Grid(nodes, nodes, nodes), p);
+  BubbleParams bp;
+  const double V0 = 8 * s.charge_gas_volume();
+  bp.R0 = std::cbrt(3 * V0 / (4 * M_PI));
+  bp.p_gas0 = gr.pressure, bp.p_inf = p.p_atm, bp.rho = p.rho_water, bp.gamma = 1.4;
+  const auto rp = integrate_bubble(bp, 0.05, 1e-10, true);
+  std::vector<double> t{0}, R{bp.R0};
+  const double t_end = 1.15 * rp.first_period;
+  while (s.time() < t_end) {
+    s.step(t_end - s.time());
+    t.push_back(s.time());
+    R.push_back(std::cbrt(3 * 8 * s.charge_gas_volume() / (4 * M_PI)));
+  }
+  const auto e = first_max_then_min(t, R);
+  return {
+      Check::rel("fluid.bubble_oscillation.first_period", e.t_min * 1e3, rp.first_period * 1e3,
+                 0.05, "ms"),
+      Check::rel("fluid.bubble_oscillation.max_radius", e.v_max * 1e3, rp.R_max * 1e3, 0.05, "mm"),
+      Check::abs("fluid.bubble_oscillation.cells_across_Rmax", e.v_max / h_fine, 30, 20,
+                 "cells")};  // 10..50
+}
+
+}  // namespace
+
+void register_flow_validation(validation::Registry& reg) {
+  reg.add({"fluid.hydrostatic", "tank at rest: velocity and floor pressure after 0.5 s", true,
+           [] { return hydrostatic_checks(false); }});
+  reg.add({"fluid.obstacle_hydrostatic", "tank at rest with the bench as blocked cells", true,
+           [] { return hydrostatic_checks(true); }});
+  reg.add({"fluid.dam_break", "surge front against Martin & Moyce (1952)", true, dam_break_checks});
+  reg.add({"fluid.mass_conservation", "water volume and alpha bounds in the dam break", true,
+           mass_checks});
+  reg.add({"fluid.bubble_oscillation", "10 bar gas bubble against Rayleigh–Plesset", false,
+           bubble_checks});
+}
+
+}  // namespace uwb::fluid

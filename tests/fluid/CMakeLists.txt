@@ -1,0 +1,3 @@
+add_executable(uwblast_fluid_tests test_fluid_solver.cpp)
+target_link_libraries(uwblast_fluid_tests PRIVATE uwblast_fluid GTest::gtest_main)
+gtest_discover_tests(uwblast_fluid_tests DISCOVERY_TIMEOUT 60)
