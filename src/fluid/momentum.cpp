@@ -46,7 +46,9 @@ void Solver::predict_momentum(double dt) {
             const double um = has_m ? u[f - fst[d]] : u0, up = has_p ? u[f + fst[d]] : u0;
             const double hm = has_m ? h_[d][id - 1] : h_[d][id],
                          hp = has_p ? h_[d][id] : h_[d][id - 1];
-            adv += u0 > 0 ? u0 * (u0 - um) / hm : u0 * (up - u0) / hp;
+            const double am = has_m && open_[d][f - fst[d]] ? um : u0;
+            const double ap = has_p && open_[d][f + fst[d]] ? up : u0;
+            adv += u0 > 0 ? u0 * (u0 - am) / hm : u0 * (ap - u0) / hp;
             lap += ((up - u0) / hp - (u0 - um) / hm) / (0.5 * (hm + hp));
           }
           // Across the other axes e: the transverse velocity averaged from the e-faces of the
@@ -64,16 +66,22 @@ void Solver::predict_momentum(double dt) {
             const auto& ue = uf_[e];
             const std::size_t fA = efi(cA), fB = efi(cB);
             const double v = 0.25 * (ue[fA] + ue[fA + est[e]] + ue[fB] + ue[fB + est[e]]);
-            double um, up, dm, dp;
-            if (je > 0)
+            // Advection sees zero gradient at walls and closed faces (no flux there); viscosity sees
+            // the no-slip ghost -u0 (wall) or the free-slip ghost u0.
+            double um, up, dm, dp, am, ap;
+            if (je > 0) {
               um = u[f - fst[e]], dm = dc_[e][je];
-            else
-              um = par_.boundary[2 * e] == Boundary::Wall ? -u0 : u0, dm = h_[e][0];
-            if (je < n_e - 1)
+              am = open_[d][f - fst[e]] ? um : u0;
+            } else {
+              um = par_.boundary[2 * e] == Boundary::Wall ? -u0 : u0, dm = h_[e][0], am = u0;
+            }
+            if (je < n_e - 1) {
               up = u[f + fst[e]], dp = dc_[e][je + 1];
-            else
-              up = par_.boundary[2 * e + 1] == Boundary::Wall ? -u0 : u0, dp = h_[e][n_e - 1];
-            adv += v > 0 ? v * (u0 - um) / dm : v * (up - u0) / dp;
+              ap = open_[d][f + fst[e]] ? up : u0;
+            } else {
+              up = par_.boundary[2 * e + 1] == Boundary::Wall ? -u0 : u0, dp = h_[e][n_e - 1], ap = u0;
+            }
+            adv += v > 0 ? v * (u0 - am) / dm : v * (ap - u0) / dp;
             lap += ((up - u0) / dp - (u0 - um) / dm) / (0.5 * (dm + dp));
           }
           const double er = eps_f * rho_f;

@@ -58,9 +58,27 @@ void Solver::project(double dt) {
         }
         a[0] = diag, rhs[c] = b;
       }
+  // Solve for the increment dp = p - p^n: the residual of p^n is the right-hand side, so the
+  // relative tolerance measures the flow's imbalance, not the size of p itself.
+  for (int k = 0; k < nz_; ++k)
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        const double* a = &coeffs[c * S];
+        double ap = a[0] * p_[c];
+        if (i > 0) ap += a[1] * p_[c - 1];
+        if (i < nx_ - 1) ap += a[2] * p_[c + 1];
+        if (j > 0) ap += a[3] * p_[c - cst[1]];
+        if (j < ny_ - 1) ap += a[4] * p_[c + cst[1]];
+        if (k > 0) ap += a[5] * p_[c - cst[2]];
+        if (k < nz_ - 1) ap += a[6] * p_[c + cst[2]];
+        rhs[c] -= ap;
+      }
+  std::fill(q_.begin(), q_.end(), 0.0);
   int it = 0;
   double res = 0;
-  const bool ok = psolve_->solve(coeffs, rhs, p_, it, res);
+  const bool ok = psolve_->solve(coeffs, rhs, q_, it, res);
+  for (std::size_t c = 0; c < nc; ++c) p_[c] += q_[c];
   info_.pressure_iterations = it, info_.pressure_residual = res;
   if (!ok)
     throw Error(

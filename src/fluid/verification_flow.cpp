@@ -47,8 +47,9 @@ std::vector<Check> hydrostatic_checks(bool bench) {
 
 // Martin & Moyce (1952), "An experimental study of the collapse of liquid columns on a rigid
 // horizontal plane", Phil. Trans. R. Soc. Lond. A 244, 312-324: surge front Z = x/a against
-// T = t sqrt(2 g / a) for the square column (n^2 = 1, a = 2.25 in), as digitised in the
-// SPH/VOF literature (e.g. Koshizuka & Oka 1996).
+// T = n t sqrt(g / a) (their definition; n^2 = height/width = 1 for the square column,
+// a = 2.25 in), as digitised in the SPH/VOF literature (e.g. the n^2 = 2 series in PySPH's
+// db_exp_data.py is labelled t sqrt(2 g / a), which is n t sqrt(g/a) for n^2 = 2).
 constexpr double kMM_T[] = {0.43, 0.62, 0.80, 0.97, 1.14, 1.29, 1.45,
                             1.62, 1.76, 1.93, 2.07, 2.24, 2.40};
 constexpr double kMM_Z[] = {1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33,
@@ -72,7 +73,7 @@ DamBreak run_dam_break() {
   Solver s(Grid::uniform({0, 0, 0}, {nx * h, h, nz * h}, {nx, 1, nz}), p);
   DamBreak r;
   r.v0 = s.water_volume();
-  const double t_end = 2.5 / std::sqrt(2 * g0 / a);
+  const double t_end = 2.5 / std::sqrt(g0 / a);
   const auto& gr = s.grid();
   auto front = [&] {
     int last = 0;
@@ -84,7 +85,7 @@ DamBreak run_dam_break() {
   };
   while (s.time() < t_end) {
     s.step(t_end - s.time() + 1e-12);
-    r.T.push_back(s.time() * std::sqrt(2 * g0 / a));
+    r.T.push_back(s.time() * std::sqrt(g0 / a));
     r.Z.push_back(front() / a);
     r.max_drift = std::max(r.max_drift, std::abs(s.water_volume() - r.v0) / r.v0);
     r.clipped += s.last_step().alpha_clipped;
