@@ -1,0 +1,91 @@
+#pragma once
+// The contact law as named sub-models (SPEC 2.1), composed at compile time so the hot loop has
+// no indirection. A contact is between side a and side b; n is the unit normal from a to b,
+// delta > 0 the overlap, v the velocity of b relative to a at the contact point, w the
+// angular velocity of b relative to a. The result is the force on b and the rolling torque on b
+// (a gets the opposite of both).
+#include <cmath>
+
+#include "uwblast/dem/system.hpp"
+
+namespace uwb::dem::law {
+
+using Coef = detail::PairCoef;
+
+/// Hertz normal force 4/3 E* sqrt(R*) delta^3/2 = (2/3) S_n delta, S_n = 2 E* sqrt(R* delta),
+/// with EDEM's damping -2 sqrt(5/6) beta sqrt(S_n m*) v_n. Returns F_n (> 0 repulsive; it may
+/// turn slightly attractive at the end of a damped contact, as in EDEM and LIGGGHTS, which is
+/// what makes the rebound ratio equal e).
+struct HertzNormal {
+  static double force(const Coef& c, double delta, double sqrt_rd, double mstar, double vn) {
+    const double sn = 2.0 * c.e_star * sqrt_rd;
+    return (2.0 / 3.0) * sn * delta - c.damp * std::sqrt(sn * mstar) * vn;
+  }
+  static double energy(const Coef& c, double delta, double sqrt_rd) {
+    return (2.0 / 5.0) * (4.0 / 3.0) * c.e_star * sqrt_rd * delta * delta;  // 8/15 E* R*^1/2 d^5/2
+  }
+};
+
+/// Mindlin no-slip tangential spring S_t = 8 G* sqrt(R* delta) on the accumulated tangential
+/// displacement (history, rotated into the current tangent plane), damping
+/// -2 sqrt(5/6) beta sqrt(S_t m*) v_t, Coulomb cap mu_s F_n (the spring is reset to the cap).
+struct MindlinTangential {
+  static Vec3 force(const Coef& c, double sqrt_rd, double mstar, double fn, const Vec3& n,
+                    const Vec3& vt, double dt, Vec3& shear) {
+    // Keep the history in the tangent plane with its length (the contact rotates).
+    const double s2 = norm2(shear);
+    if (s2 > 0) {
+      shear -= dot(shear, n) * n;
+      const double s2n = norm2(shear);
+      if (s2n > 0) shear *= std::sqrt(s2 / s2n);
+    }
+    shear += vt * dt;
+    const double st = 8.0 * c.g_star * sqrt_rd;
+    Vec3 ft = -st * shear - c.damp * std::sqrt(st * mstar) * vt;
+    const double cap = c.mu_s * (fn > 0 ? fn : 0.0);
+    const double f2 = norm2(ft);
+    if (f2 > cap * cap) {
+      ft *= cap / std::sqrt(f2);
+      shear = st > 0 ? ft * (-1.0 / st) : Vec3{};
+    }
+    return ft;
+  }
+  static double energy(const Coef& c, double sqrt_rd, const Vec3& shear) {
+    return 0.5 * 8.0 * c.g_star * sqrt_rd * norm2(shear);
+  }
+};
+
+/// Constant directional torque (EDEM's standard rolling friction, LIGGGHTS "cdt"):
+/// tau_b = -mu_r F_n R* w / |w| with w the relative angular velocity.
+struct CdtRolling {
+  static Vec3 torque(const Coef& c, double fn, double rstar, const Vec3& w) {
+    const double w2 = norm2(w);
+    if (w2 <= 0 || fn <= 0) return {};
+    return w * (-c.mu_r * fn * rstar / std::sqrt(w2));
+  }
+};
+struct NoRolling {
+  static Vec3 torque(const Coef&, double, double, const Vec3&) { return {}; }
+};
+
+template <class Normal, class Tangential, class Rolling>
+struct Law {
+  /// Force on b (normal + tangential) and rolling torque on b.
+  static void contact(const Coef& c, double delta, double rstar, double mstar, const Vec3& n,
+                      const Vec3& v, const Vec3& w, double dt, Vec3& shear, Vec3& force,
+                      Vec3& torque) {
+    const double sqrt_rd = std::sqrt(rstar * delta);
+    const double vn = dot(v, n);
+    const Vec3 vt = v - vn * n;
+    const double fn = Normal::force(c, delta, sqrt_rd, mstar, vn);
+    const Vec3 ft = Tangential::force(c, sqrt_rd, mstar, fn, n, vt, dt, shear);
+    force = fn * n + ft;
+    torque = Rolling::torque(c, fn, rstar, w);
+  }
+  static double energy(const Coef& c, double delta, double rstar, const Vec3& shear) {
+    const double sqrt_rd = std::sqrt(rstar * delta);
+    return Normal::energy(c, delta, sqrt_rd) + Tangential::energy(c, sqrt_rd, shear);
+  }
+};
+
+}  // namespace uwb::dem::law

@@ -1,0 +1,73 @@
+// DEM output files.
+#include "uwblast/dem/recorder.hpp"
+
+#include <fmt/format.h>
+
+namespace uwb::dem {
+
+Recorder::Recorder(std::filesystem::path dir, double vtk_interval, double energy_interval)
+    : dir_(std::move(dir)),
+      vtk_interval_(vtk_interval),
+      energy_interval_(energy_interval),
+      clumps_pvd_(dir_ / "particles" / "clumps.pvd"),
+      spheres_pvd_(dir_ / "particles" / "spheres.pvd"),
+      energy_(dir_ / "series" / "dem_energy.csv",
+              {"t_s", "kinetic_J", "kinetic_rotational_J", "potential_J", "elastic_J", "work_in_J", "dissipated_J",
+               "contacts", "rebuilds"}) {}
+
+void Recorder::sample(const System& sys) {
+  const double t = sys.time(), eps = 1e-12;
+  if (vtk_interval_ > 0 && t + eps >= next_vtk_) {
+    write_vtk(sys);
+    next_vtk_ = (next_vtk_ < 0 ? t : next_vtk_) + vtk_interval_;
+    while (next_vtk_ <= t + eps) next_vtk_ += vtk_interval_;
+  }
+  if (energy_interval_ > 0 && t + eps >= next_energy_) {
+    write_energy(sys);
+    next_energy_ = (next_energy_ < 0 ? t : next_energy_) + energy_interval_;
+    while (next_energy_ <= t + eps) next_energy_ += energy_interval_;
+  }
+}
+
+void Recorder::write_vtk(const System& sys) {
+  const std::size_t nc = sys.num_clumps(), ns = sys.num_spheres();
+  std::vector<std::int32_t> id(nc), tag(sys.tag().begin(), sys.tag().end());
+  for (std::size_t c = 0; c < nc; ++c) id[c] = static_cast<std::int32_t>(c);
+  vtk::Field quat{"orientation", 4, {}, {}};
+  for (auto& q : sys.orientation())
+    for (double v : {q.w, q.x, q.y, q.z}) quat.f32.push_back(static_cast<float>(v));
+  const auto dv = sys.equivalent_diameter();
+  const std::string name = fmt::format("clumps_{:05d}.vtu", frame_);
+  vtk::write_points(dir_ / "particles" / name, sys.position(),
+                    {vtk::Field::vector("velocity", sys.velocity()),
+                     vtk::Field::vector("angular_velocity", sys.angular_velocity()), quat,
+                     vtk::Field::ints("clump_id", id), vtk::Field::ints("tag", tag),
+                     vtk::Field::scalar("diameter", std::vector<float>(dv.begin(), dv.end()))});
+  clumps_pvd_.add(sys.time(), name);
+
+  std::vector<float> radius(ns);
+  std::vector<std::int32_t> sc(ns), st(ns);
+  std::vector<Vec3> sv(ns);
+  for (std::size_t s = 0; s < ns; ++s) {
+    const int c = sys.sphere_clump()[s];
+    radius[s] = static_cast<float>(sys.sphere_radius()[s]);
+    sc[s] = c;
+    st[s] = sys.tag()[c];
+    const Vec3 arm = sys.sphere_position()[s] - sys.position()[c];
+    sv[s] = sys.velocity()[c] + cross(sys.angular_velocity()[c], arm);
+  }
+  const std::string sname = fmt::format("spheres_{:05d}.vtu", frame_);
+  vtk::write_points(dir_ / "particles" / sname, sys.sphere_position(),
+                    {vtk::Field::scalar("radius", radius), vtk::Field::vector("velocity", sv),
+                     vtk::Field::ints("clump_id", sc), vtk::Field::ints("tag", st)});
+  spheres_pvd_.add(sys.time(), sname);
+  ++frame_;
+}
+
+void Recorder::write_energy(const System& sys) {
+  const Energies e = sys.energies();
+  energy_.add({sys.time(), e.kinetic_translational, e.kinetic_rotational, e.potential, e.elastic, e.work_in,
+               e.dissipated, static_cast<double>(sys.num_contacts()), static_cast<double>(sys.rebuilds())});
+}
+
+}  // namespace uwb::dem

@@ -1,0 +1,414 @@
+// The DEM system: building, the time step (velocity Verlet for translation, a symplectic
+// splitting of the free rigid body for rotation) and the energy budget.
+#include "uwblast/dem/system.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "uwblast/core/error.hpp"
+#include "uwblast/core/log.hpp"
+#include "walls.hpp"
+
+namespace uwb::dem {
+namespace {
+
+/// exp of a pure quaternion (0, phi/2): the rotation by |phi| about phi. A Taylor series for the
+/// small angles of a DEM step (error below 1e-17 there), sin/cos otherwise; also returns
+/// cos and sin of the half angle for callers that rotate vectors too.
+inline Quat quat_exp(const Vec3& phi, double& c, double& s_over_a) {
+  const double a2 = 0.25 * norm2(phi);  // (|phi|/2)^2
+  if (a2 < 1e-4) {
+    c = 1 - a2 / 2 * (1 - a2 / 12 * (1 - a2 / 30 * (1 - a2 / 56)));
+    s_over_a = 1 - a2 / 6 * (1 - a2 / 20 * (1 - a2 / 42 * (1 - a2 / 72)));
+  } else {
+    const double a = std::sqrt(a2);
+    c = std::cos(a);
+    s_over_a = std::sin(a) / a;
+  }
+  const double k = 0.5 * s_over_a;
+  return {c, phi.x * k, phi.y * k, phi.z * k};
+}
+
+/// Rotation by angle a about body axis k: q <- q * exp(a e_k); L (body) rotated by -a about e_k.
+inline void rotate_about_axis(int k, double a, Quat& q, Vec3& L) {
+  Vec3 phi;
+  phi[k] = a;
+  double c, soa;
+  const Quat r = quat_exp(phi, c, soa);
+  q = q * r;
+  const double s = soa * 0.5 * a;  // sin(a/2)
+  const double ca = c * c - s * s, sa = 2 * s * c;
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  const double li = L[i], lj = L[j];
+  L[i] = ca * li + sa * lj;
+  L[j] = -sa * li + ca * lj;
+}
+
+Quat quat_from_matrix(const Eigen::Matrix3d& m) {
+  Eigen::Quaterniond e(m);
+  e.normalize();
+  return {e.w(), e.x(), e.y(), e.z()};
+}
+
+}  // namespace
+
+System::System(Params p) : params_(std::move(p)) {
+  if (!(params_.skin > 0)) throw Error("DEM: the Verlet skin must be > 0");
+}
+
+int System::add_material(Material m) {
+  if (!(m.youngs_modulus > 0) || !(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))
+    throw Error(fmt::format("DEM material '{}': needs E > 0 and -1 < nu < 0.5", m.name));
+  const std::size_t n = materials_.size();
+  std::vector<Interaction> next((n + 1) * (n + 1));
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) next[a * (n + 1) + b] = interactions_[a * n + b];
+  interactions_ = std::move(next);
+  materials_.push_back(std::move(m));
+  dirty_ = true;
+  return static_cast<int>(n);
+}
+
+void System::set_interaction(int a, int b, Interaction i) {
+  const int n = static_cast<int>(materials_.size());
+  if (a < 0 || b < 0 || a >= n || b >= n) throw Error("DEM: set_interaction with an unknown material");
+  if (!(i.restitution > 0 && i.restitution <= 1)) throw Error("DEM: restitution must be in (0, 1]");
+  if (i.friction < 0 || i.rolling_friction < 0) throw Error("DEM: friction coefficients must be >= 0");
+  interactions_[a * n + b] = interactions_[b * n + a] = i;
+  dirty_ = true;
+}
+
+int System::add_template(Template t) {
+  if (t.spheres.empty() || !(t.mass > 0) || !(t.volume > 0))
+    throw Error(fmt::format("DEM template '{}': needs spheres, mass > 0 and volume > 0", t.name));
+  for (auto& s : t.spheres)
+    if (s.material < 0 || s.material >= static_cast<int>(materials_.size()))
+      throw Error(fmt::format("DEM template '{}': unknown material {}", t.name, s.material));
+  const auto& I = t.inertia;
+  Quat qp;  // template -> principal
+  Vec3 moments{I[0], I[1], I[2]};
+  if (I[3] != 0 || I[4] != 0 || I[5] != 0) {
+    Eigen::Matrix3d m;
+    m << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m);
+    Eigen::Matrix3d v = es.eigenvectors();  // columns: principal axes in the template frame
+    if (v.determinant() < 0) v.col(2) *= -1;
+    qp = quat_from_matrix(v.transpose());
+    moments = {es.eigenvalues()(0), es.eigenvalues()(1), es.eigenvalues()(2)};
+  }
+  if (!(moments.x > 0 && moments.y > 0 && moments.z > 0))
+    throw Error(fmt::format("DEM template '{}': the inertia tensor must be positive definite", t.name));
+  templates_.push_back(std::move(t));
+  tmpl_principal_.push_back(qp);
+  tmpl_inertia_.push_back(moments);
+  return static_cast<int>(templates_.size() - 1);
+}
+
+int System::add_clump(int ti, Vec3 x, Quat q, Vec3 v, Vec3 w, int tag) {
+  if (ti < 0 || ti >= static_cast<int>(templates_.size())) throw Error("DEM: add_clump with an unknown template");
+  const Template& t = templates_[ti];
+  const Quat qp = tmpl_principal_[ti];
+  const int c = static_cast<int>(pos_.size());
+  tmpl_.push_back(ti);
+  tag_.push_back(tag);
+  if (sph_begin_.empty()) sph_begin_.push_back(0);
+  mass_.push_back(t.mass);
+  inv_mass_.push_back(1.0 / t.mass);
+  const Vec3 I = tmpl_inertia_[ti];
+  inv_inertia_.push_back({1 / I.x, 1 / I.y, 1 / I.z});
+  pos_.push_back(x);
+  vel_.push_back(v);
+  omega_.push_back(w);
+  q = normalized(q);
+  const Quat qi = normalized(q * conj(qp));  // principal -> world
+  quat_.push_back(qi);
+  quat_out_.push_back(q);
+  const Vec3 wb = rotate_inv(qi, w);
+  ang_mom_.push_back(rotate(qi, Vec3{I.x * wb.x, I.y * wb.y, I.z * wb.z}));
+  f_ext_.push_back({});
+  t_ext_.push_back({});
+  f_contact_.push_back({});
+  t_contact_.push_back({});
+  clump_wall_power_.push_back(0);
+  clump_power_.push_back(0);
+  for (auto& s : t.spheres) {
+    sph_clump_.push_back(c);
+    sph_mat_.push_back(s.material);
+    sph_r_.push_back(s.radius);
+    const Vec3 b = rotate(qp, s.offset);
+    sph_body_.push_back(b);
+    sph_x_.push_back(x + rotate(qi, b));
+    sph_arm_.push_back(rotate(qi, b));
+  }
+  sph_begin_.push_back(static_cast<int>(sph_clump_.size()));
+  dirty_ = true;
+  return c;
+}
+
+int System::add_wall(Wall w) {
+  if (w.material < 0 || w.material >= static_cast<int>(materials_.size()))
+    throw Error(fmt::format("DEM wall '{}': unknown material {}", w.name, w.material));
+  if (w.shape == WallShape::Cylinder && !(w.radius > 0 && w.length > 0))
+    throw Error(fmt::format("DEM wall '{}': a cylinder needs radius > 0 and length > 0", w.name));
+  walls_.push_back(std::move(w));
+  dirty_ = true;
+  return static_cast<int>(walls_.size() - 1);
+}
+
+Wall& System::wall(int i) {
+  dirty_ = true;  // the geometry may change: rebuild the wall lists
+  return walls_.at(i);
+}
+
+void System::set_velocity(int c, Vec3 v, Vec3 w) {
+  (void)vel_.at(c);
+  const Vec3 I{1 / inv_inertia_[c].x, 1 / inv_inertia_[c].y, 1 / inv_inertia_[c].z};
+  const Vec3 wb = rotate_inv(quat_[c], w);
+  const double before = initialized_ ? energies().total() : 0;
+  vel_[c] = v;
+  omega_[c] = w;
+  ang_mom_[c] = rotate(quat_[c], Vec3{I.x * wb.x, I.y * wb.y, I.z * wb.z});
+  if (initialized_) energy0_ += energies().total() - before;  // not a loss: keep the budget
+}
+
+void System::set_position(int c, Vec3 x, Quat q) {
+  pos_.at(c) = x;
+  q = normalized(q);
+  quat_out_[c] = q;
+  quat_[c] = normalized(q * conj(tmpl_principal_[tmpl_[c]]));
+  dirty_ = true;
+}
+
+std::vector<double> System::volume() const {
+  std::vector<double> v(num_clumps());
+  for (std::size_t c = 0; c < v.size(); ++c) v[c] = templates_[tmpl_[c]].volume;
+  return v;
+}
+
+std::vector<double> System::equivalent_diameter() const {
+  std::vector<double> v(num_clumps());
+  for (std::size_t c = 0; c < v.size(); ++c) v[c] = templates_[tmpl_[c]].equivalent_diameter();
+  return v;
+}
+
+double System::rayleigh_time() const {
+  double tr = 1e300;
+  std::vector<char> used(templates_.size(), 0);
+  for (int t : tmpl_) used[t] = 1;
+  for (std::size_t t = 0; t < templates_.size(); ++t) {
+    if (!used[t]) continue;
+    const double rho = templates_[t].mass / templates_[t].volume;
+    for (auto& s : templates_[t].spheres) {
+      const Material& m = materials_[s.material];
+      const double g = m.youngs_modulus / (2 * (1 + m.poisson_ratio));
+      tr = std::min(tr, M_PI * s.radius * std::sqrt(rho / g) / (0.1631 * m.poisson_ratio + 0.8766));
+    }
+  }
+  return tr;
+}
+
+double System::dt() const {
+  if (initialized_) return dt_;
+  return params_.dt > 0 ? params_.dt : params_.rayleigh_fraction * rayleigh_time();
+}
+
+void System::initialize() {
+  if (pos_.empty()) throw Error("DEM: no clumps");
+  if (!initialized_) {
+    dt_ = dt();
+    const double tr = rayleigh_time();
+    if (params_.dt > 0 && params_.dt > 0.3 * tr)
+      log::warn("DEM time step {:.3g} s is {:.0f} % of the Rayleigh time {:.3g} s (above 30 %: contacts may be unstable)",
+                params_.dt, 100 * params_.dt / tr, tr);
+    else
+      log::info("DEM time step {:.3g} s = {:.1f} % of the Rayleigh time {:.3g} s", dt_, 100 * dt_ / tr, tr);
+  }
+  // Material pair constants.
+  const std::size_t nm = materials_.size();
+  coefs_.assign(nm * nm, {});
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = 0; b < nm; ++b) {
+      const Material &ma = materials_[a], &mb = materials_[b];
+      const Interaction& in = interactions_[a * nm + b];
+      Coef& c = coefs_[a * nm + b];
+      c.e_star = 1 / ((1 - ma.poisson_ratio * ma.poisson_ratio) / ma.youngs_modulus +
+                      (1 - mb.poisson_ratio * mb.poisson_ratio) / mb.youngs_modulus);
+      c.g_star = 1 / (2 * (2 - ma.poisson_ratio) * (1 + ma.poisson_ratio) / ma.youngs_modulus +
+                      2 * (2 - mb.poisson_ratio) * (1 + mb.poisson_ratio) / mb.youngs_modulus);
+      const double le = std::log(in.restitution);
+      c.damp = -2 * std::sqrt(5.0 / 6.0) * le / std::sqrt(le * le + M_PI * M_PI);
+      c.mu_s = in.friction;
+      c.mu_r = in.rolling_friction;
+    }
+  if (nm > 65535) throw Error("DEM: too many materials");
+  // Wall slots.
+  slots_.clear();
+  max_wall_speed_ = 0;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const Wall& wl = walls_[w];
+    max_wall_speed_ = std::max(max_wall_speed_, norm(wl.velocity));
+    Slot s;
+    s.wall = static_cast<int>(w);
+    if (wl.shape == WallShape::Plane) {
+      s.kind = Slot::Plane, s.point = wl.point, s.normal = normalized(wl.normal);
+      slots_.push_back(s);
+    } else if (wl.shape == WallShape::Box && wl.inside) {
+      for (int k = 0; k < 6; ++k) {
+        s.kind = Slot::Plane;
+        s.point = (k % 2) ? wl.hi : wl.point;
+        s.normal = Vec3{};
+        s.normal[k / 2] = (k % 2) ? -1.0 : 1.0;
+        slots_.push_back(s);
+      }
+    } else if (wl.shape == WallShape::Box) {
+      s.kind = Slot::BoxOutside, s.point = wl.point, s.hi = wl.hi;
+      slots_.push_back(s);
+    } else {
+      s.kind = Slot::CylinderShell, s.point = wl.point, s.normal = normalized(wl.normal);
+      s.radius = wl.radius, s.length = wl.length;
+      slots_.push_back(s);
+    }
+  }
+  if (wall_shear_.size() != slots_.size() * num_spheres())  // keep the history over a re-init
+    wall_shear_.assign(slots_.size() * num_spheres(), Vec3{});
+  wall_active_.assign(walls_.size(), 0);
+  for (std::size_t w = 0; w < walls_.size(); ++w) wall_active_[w] = walls_[w].active(time_);
+  sph_f_.assign(num_spheres(), {});
+  sph_t_.assign(num_spheres(), {});
+  sph_wall_power_.assign(num_spheres(), 0);
+  sph_x_build_.assign(num_spheres(), Vec3{});
+  update_spheres();
+  rebuild();
+  const double dt_save = dt_;
+  dt_ = 0;  // forces at the start without adding a step of tangential displacement
+  compute_forces();
+  dt_ = dt_save;
+  update_omega();
+  if (!initialized_) energy0_ = energies().total();
+  initialized_ = true;
+  dirty_ = false;
+}
+
+Vec3 System::body_accel(int c) const {
+  Vec3 a = params_.gravity;
+  for (auto& b : body_accels_) {
+    if (time_ < b.t_on || time_ >= b.t_off) continue;
+    a += b.linear ? b.accel * ((dot(pos_[c], b.axis) - b.origin) / b.length) : b.accel;
+  }
+  return a;
+}
+
+void System::kick(double h) {
+  const int n = static_cast<int>(num_clumps());
+#pragma omp parallel for schedule(static) if (n > 512)
+  for (int c = 0; c < n; ++c) {
+    const Vec3 f = f_contact_[c] + f_ext_[c] + mass_[c] * body_accel(c);
+    vel_[c] += (h * inv_mass_[c]) * f;
+    ang_mom_[c] += h * (t_contact_[c] + t_ext_[c]);
+  }
+}
+
+void System::drift(double h) {
+  const int n = static_cast<int>(num_clumps());
+  const Vec3 g = params_.gravity;
+#pragma omp parallel for schedule(static) if (n > 512)
+  for (int c = 0; c < n; ++c) {
+    const Vec3 fb = f_ext_[c] + mass_[c] * (body_accel(c) - g);
+    const Vec3 w = omega_[c];
+    pos_[c] += h * vel_[c];
+    Quat q = quat_[c];
+    Vec3 lb = rotate_inv(q, ang_mom_[c]);
+    const Vec3 ii = inv_inertia_[c];
+    if (ii.x == ii.y && ii.y == ii.z) {
+      double cc, soa;
+      q = q * quat_exp(lb * (ii.x * h), cc, soa);  // spherical top: one exact rotation
+    } else {
+      // Free rigid body split into exact rotations about the principal axes (symplectic, keeps
+      // |L| exactly and the energy to O(dt^2) without drift).
+      rotate_about_axis(0, lb.x * ii.x * 0.5 * h, q, lb);
+      rotate_about_axis(1, lb.y * ii.y * 0.5 * h, q, lb);
+      rotate_about_axis(2, lb.z * ii.z * h, q, lb);
+      rotate_about_axis(1, lb.y * ii.y * 0.5 * h, q, lb);
+      rotate_about_axis(0, lb.x * ii.x * 0.5 * h, q, lb);
+    }
+    quat_[c] = normalized(q);
+    // External work at the half step (gravity is in the potential instead).
+    clump_power_[c] = dot(fb, vel_[c]) + dot(t_ext_[c], w);
+  }
+  double power = 0;  // summed in a fixed order (deterministic)
+  for (int c = 0; c < n; ++c) power += clump_power_[c];
+  work_in_ += h * power;
+  time_ += h;
+}
+
+void System::update_omega() {
+  const int n = static_cast<int>(num_clumps());
+#pragma omp parallel for schedule(static) if (n > 512)
+  for (int c = 0; c < n; ++c) {
+    const Quat q = quat_[c];
+    const Vec3 lb = rotate_inv(q, ang_mom_[c]);
+    const Vec3 ii = inv_inertia_[c];
+    omega_[c] = rotate(q, Vec3{lb.x * ii.x, lb.y * ii.y, lb.z * ii.z});
+    quat_out_[c] = q * tmpl_principal_[tmpl_[c]];
+  }
+}
+
+void System::update_spheres() {
+  const int n = static_cast<int>(num_clumps());
+#pragma omp parallel for schedule(static) if (n > 512)
+  for (int c = 0; c < n; ++c) {
+    const Quat q = quat_[c];
+    const Vec3 x = pos_[c];
+    for (int s = sph_begin_[c]; s < sph_begin_[c + 1]; ++s) {
+      const Vec3 arm = rotate(q, sph_body_[s]);
+      sph_arm_[s] = arm;
+      sph_x_[s] = x + arm;
+    }
+  }
+}
+
+void System::check_state() const {
+  const int n = static_cast<int>(num_clumps());
+  int bad = -1;
+  for (int c = 0; c < n && bad < 0; ++c) {
+    const Vec3 x = pos_[c], v = vel_[c];
+    if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z)) bad = c;
+    else if (x.x < params_.bounds_lo.x || x.y < params_.bounds_lo.y || x.z < params_.bounds_lo.z ||
+             x.x > params_.bounds_hi.x || x.y > params_.bounds_hi.y || x.z > params_.bounds_hi.z)
+      bad = c;
+  }
+  if (bad >= 0) {
+    const Vec3 x = pos_[bad], v = vel_[bad];
+    throw Error(fmt::format(
+        "DEM: clump {} (tag {}) at t = {:.6g} s (step {}) has position ({:.4g}, {:.4g}, {:.4g}) m, velocity "
+        "({:.4g}, {:.4g}, {:.4g}) m/s: {} (time step too large, overlapping start, or a wall missing?)",
+        bad, tag_[bad], time_, steps_, x.x, x.y, x.z, v.x, v.y, v.z,
+        std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z) ? "left the DEM bounds" : "not finite"));
+  }
+}
+
+void System::step() {
+  prepare();
+  kick(0.5 * dt_);
+  drift(dt_);
+  update_omega();  // angular velocity at the half step, for the contact velocities
+  update_spheres();
+  bool switched = false;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const char a = walls_[w].active(time_);
+    if (a != wall_active_[w]) switched = true, wall_active_[w] = a;
+  }
+  if (switched || need_rebuild()) rebuild();
+  compute_forces();
+  kick(0.5 * dt_);
+  update_omega();
+  ++steps_;
+  check_state();
+}
+
+void System::advance(long long n) {
+  for (long long i = 0; i < n; ++i) step();
+}
+
+}  // namespace uwb::dem

@@ -1,0 +1,34 @@
+#pragma once
+// Output of a DEM run: ParaView series of the clumps and of their spheres (.vtu + .pvd), and a
+// CSV of the energy budget over time.
+#include <filesystem>
+
+#include "uwblast/core/output.hpp"
+#include "uwblast/core/vtk.hpp"
+#include "uwblast/dem/system.hpp"
+
+namespace uwb::dem {
+
+class Recorder {
+ public:
+  /// Writes DIR/particles/{clumps,spheres}_NNNNN.vtu + DIR/particles/{clumps,spheres}.pvd every
+  /// vtk_interval (0: never) and DIR/series/dem_energy.csv every energy_interval (s).
+  Recorder(std::filesystem::path dir, double vtk_interval, double energy_interval);
+  /// Writes what is due at the system's current time (always at the first call).
+  void sample(const System& sys);
+  void write_vtk(const System& sys);
+  void write_energy(const System& sys);
+  void flush() const { energy_.flush(); }
+  const output::CsvSeries& energy_series() const { return energy_; }
+  std::size_t vtk_frames() const { return frame_; }
+
+ private:
+  std::filesystem::path dir_;
+  double vtk_interval_, energy_interval_;
+  double next_vtk_ = -1, next_energy_ = -1;
+  std::size_t frame_ = 0;
+  vtk::PvdSeries clumps_pvd_, spheres_pvd_;
+  output::CsvSeries energy_;
+};
+
+}  // namespace uwb::dem

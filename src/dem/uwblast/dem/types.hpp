@@ -1,0 +1,109 @@
+#pragma once
+// Plain parameter structs of the DEM engine: materials, clump templates, walls, body forces and
+// the run parameters. The scenario layer fills them from a case file; nothing here reads files.
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "uwblast/core/vec3.hpp"
+
+namespace uwb::dem {
+
+/// Elastic constants of a material (spheres and walls both have one).
+struct Material {
+  std::string name;
+  double youngs_modulus = 2.12e10;  // Pa
+  double poisson_ratio = 0.25;      // -
+};
+
+/// Contact properties of a pair of materials (a table entry: block-block, block-bench, ...).
+struct Interaction {
+  double restitution = 0.12;       // e, 0 < e <= 1
+  double friction = 0.5;           // mu_s, Coulomb limit of the tangential spring
+  double rolling_friction = 0.01;  // mu_r, constant directional torque
+};
+
+/// The contact law, assembled from named sub-models (SPEC 2.1). New sub-models are added in
+/// contact_law.hpp and dispatched in forces.cpp; nothing else changes.
+struct ContactModel {
+  std::string normal = "hertz";          // hertz: Hertz with EDEM's restitution damping
+  std::string tangential = "mindlin";    // mindlin: Mindlin no-slip spring with history, Coulomb cap
+  std::string rolling = "cdt";           // cdt: constant directional torque; none
+};
+
+/// One sphere of a clump template, in the template frame (offset from the centre of mass).
+struct SphereSpec {
+  Vec3 offset;
+  double radius = 0;
+  int material = 0;
+};
+
+/// A rigid clump template. A single sphere is a clump of one.
+struct Template {
+  std::string name;
+  std::vector<SphereSpec> spheres;      // offsets from the centre of mass
+  double mass = 0;                      // kg
+  std::array<double, 6> inertia{};      // about the centre of mass: Ixx Iyy Izz Ixy Ixz Iyz (kg m^2)
+  double volume = 0;                    // displaced fluid volume (m^3); also sets the density
+                                        // used in the Rayleigh time (mass / volume)
+  double equivalent_diameter() const;   // (6 V / pi)^(1/3)
+
+  /// Spheres of one density: mass, centre of mass (offsets are shifted to it) and inertia
+  /// of the union, overlaps counted twice (exact for touching or separate spheres).
+  static Template from_spheres(std::string name, std::vector<SphereSpec> spheres, double density);
+  static Template sphere(std::string name, double radius, double density, int material = 0);
+  /// The bench block: a cube of edge `edge`, modelled by 2x2x2 spheres of radius
+  /// sphere_radius at (+-offset, +-offset, +-offset); mass, inertia (m a^2/6) and displaced
+  /// volume of the solid cube.
+  static Template cube_block(std::string name, double edge, double density, double sphere_radius,
+                             double offset, int material = 0);
+};
+
+enum class WallShape { Plane, Box, Cylinder };
+
+/// An analytic wall. Moves rigidly with `velocity` from its position at t = 0 and acts only
+/// while t_on <= t < t_off.
+struct Wall {
+  std::string name;
+  WallShape shape = WallShape::Plane;
+  int material = 0;
+  Vec3 point;             // plane: a point on it; box: low corner; cylinder: centre of the base
+  Vec3 normal{0, 0, 1};   // plane: unit normal towards the particles; cylinder: unit axis
+  Vec3 hi;                // box: high corner
+  bool inside = true;     // box: particles inside (6 faces) or outside (a solid block)
+  double radius = 0;      // cylinder: radius of the (thin, two-sided) shell
+  double length = 0;      // cylinder: length along the axis from `point`
+  Vec3 velocity;          // m/s
+  double t_on = -std::numeric_limits<double>::infinity();
+  double t_off = std::numeric_limits<double>::infinity();
+
+  static Wall plane(std::string name, Vec3 point, Vec3 normal, int material = 0);
+  static Wall box(std::string name, Vec3 lo, Vec3 hi, bool inside, int material = 0);
+  static Wall cylinder(std::string name, Vec3 base, Vec3 axis, double radius, double length,
+                       int material = 0);
+  bool active(double t) const { return t >= t_on && t < t_off; }
+};
+
+/// An extra body acceleration a(t, X) = accel * profile(X) while t_on <= t < t_off, where
+/// profile = 1 (uniform) or (dot(X, axis) - origin) / length (linear, e.g. the blast-like push
+/// of the benchmark, strongest at the top of the stack).
+struct BodyAcceleration {
+  Vec3 accel;
+  bool linear = false;
+  Vec3 axis{0, 0, 1};
+  double origin = 0, length = 1;
+  double t_on = 0, t_off = std::numeric_limits<double>::infinity();
+};
+
+struct Params {
+  Vec3 gravity{0, 0, -9.81};
+  double dt = 0;                   // s; 0: rayleigh_fraction x the Rayleigh time
+  double rayleigh_fraction = 0.2;  // used when dt = 0; a given dt above 30 % warns
+  double skin = 0.5e-3;            // m, Verlet skin of the neighbour lists
+  ContactModel model;
+  /// A clump outside this box is an error (the run stops with a diagnostic); empty: no limit.
+  Vec3 bounds_lo{-1e30, -1e30, -1e30}, bounds_hi{1e30, 1e30, 1e30};
+};
+
+}  // namespace uwb::dem
