@@ -1,12 +1,14 @@
 // Collects the verification cases of every library (each library owns its own cases).
 #include "registry.hpp"
 
+#include "coupled/verification.hpp"
 #include "uwblast/fluid/verification.hpp"
 
 namespace uwb::app {
 validation::Registry validation_registry() {
   validation::Registry r;
   fluid::register_validation(r);
+  scenario::register_coupling_validation(r);
   return r;
 }
 }  // namespace uwb::app
