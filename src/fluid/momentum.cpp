@@ -59,15 +59,17 @@ void Solver::predict_momentum(double dt) {
             const int je = ijk[e], n_e = grid_.n(e);
             const std::size_t est[3] = {1, std::size_t(fn_[e][0]),
                                         std::size_t(fn_[e][0]) * fn_[e][1]};
-            auto efi = [&](std::size_t cell) {  // e-face below cell `cell` along e
-              const int ci = int(cell % nx_), cj = int(cell / nx_ % ny_), ck = int(cell / cst[2]);
-              return face_index(e, ci, cj, ck);
-            };
+            // e-faces below the two cells (the cells' coordinates are the face's, with the
+            // d-coordinate id-1 or id), and the ones above them (+est[e]).
+            int ca[3] = {i, j, k}, cb[3] = {i, j, k};
+            ca[d] = has_m ? id - 1 : id;
+            cb[d] = has_p ? id : id - 1;
             const auto& ue = uf_[e];
-            const std::size_t fA = efi(cA), fB = efi(cB);
+            const std::size_t fA = face_index(e, ca[0], ca[1], ca[2]),
+                              fB = face_index(e, cb[0], cb[1], cb[2]);
             const double v = 0.25 * (ue[fA] + ue[fA + est[e]] + ue[fB] + ue[fB + est[e]]);
-            // Advection sees zero gradient at walls and closed faces (no flux there); viscosity sees
-            // the no-slip ghost -u0 (wall) or the free-slip ghost u0.
+            // Advection sees zero gradient at walls and closed faces (no flux there); viscosity
+            // sees the no-slip ghost -u0 (wall) or the free-slip ghost u0.
             double um, up, dm, dp, am, ap;
             if (je > 0) {
               um = u[f - fst[e]], dm = dc_[e][je];
@@ -79,7 +81,8 @@ void Solver::predict_momentum(double dt) {
               up = u[f + fst[e]], dp = dc_[e][je + 1];
               ap = open_[d][f + fst[e]] ? up : u0;
             } else {
-              up = par_.boundary[2 * e + 1] == Boundary::Wall ? -u0 : u0, dp = h_[e][n_e - 1], ap = u0;
+              up = par_.boundary[2 * e + 1] == Boundary::Wall ? -u0 : u0, dp = h_[e][n_e - 1],
+              ap = u0;
             }
             adv += v > 0 ? v * (u0 - am) / dm : v * (ap - u0) / dp;
             lap += ((up - u0) / dp - (u0 - um) / dm) / (0.5 * (dm + dp));

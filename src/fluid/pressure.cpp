@@ -3,6 +3,7 @@
 #include <HYPRE_struct_ls.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "uwblast/core/error.hpp"
@@ -31,7 +32,8 @@ struct PressureSolver::Impl {
   HYPRE_Int entries[kStencil]{0, 1, 2, 3, 4, 5, 6};
   double tol = 1e-9;
   int max_iter = 200, relax = 2;
-  bool assembled = false;
+  HYPRE_StructSolver pcg{}, pfmg{};
+  int setup_interval = 10, since_setup = 0, last_iter = 0, iter_after_setup = 0;
 };
 
 PressureSolver::PressureSolver(int nx, int ny, int nz, double rel_tol, int max_iter, int relax)
@@ -39,6 +41,8 @@ PressureSolver::PressureSolver(int nx, int ny, int nz, double rel_tol, int max_i
   ensure_mpi();
   auto& m = *impl_;
   m.tol = rel_tol, m.max_iter = max_iter, m.relax = relax;
+  if (const char* e = std::getenv("UWB_PFMG_SETUP_INTERVAL"))
+    m.setup_interval = std::max(1, std::atoi(e));
   m.hi[0] = nx - 1, m.hi[1] = ny - 1, m.hi[2] = nz - 1;
   HYPRE_StructGridCreate(MPI_COMM_WORLD, 3, &m.grid);
   HYPRE_StructGridSetExtents(m.grid, m.lo, m.hi);
@@ -58,6 +62,7 @@ PressureSolver::PressureSolver(int nx, int ny, int nz, double rel_tol, int max_i
 
 PressureSolver::~PressureSolver() {
   auto& m = *impl_;
+  if (m.pcg) HYPRE_StructPFMGDestroy(m.pfmg), HYPRE_StructPCGDestroy(m.pcg);
   HYPRE_StructVectorDestroy(m.x);
   HYPRE_StructVectorDestroy(m.b);
   HYPRE_StructMatrixDestroy(m.A);
@@ -77,32 +82,37 @@ bool PressureSolver::solve(const std::vector<double>& coeffs, const std::vector<
   HYPRE_StructVectorAssemble(m.b);
   HYPRE_StructVectorAssemble(m.x);
 
-  // The coefficients change every step (density, dt), so the multigrid hierarchy is rebuilt;
-  // the hypre objects above are reused.
-  HYPRE_StructSolver pcg, pfmg;
-  HYPRE_StructPCGCreate(MPI_COMM_WORLD, &pcg);
-  HYPRE_StructPCGSetTol(pcg, m.tol);
-  HYPRE_StructPCGSetMaxIter(pcg, m.max_iter);
-  HYPRE_StructPCGSetTwoNorm(pcg, 1);
-  HYPRE_StructPCGSetRelChange(pcg, 0);
-  HYPRE_StructPFMGCreate(MPI_COMM_WORLD, &pfmg);
-  HYPRE_StructPFMGSetMaxIter(pfmg, 1);
-  HYPRE_StructPFMGSetTol(pfmg, 0.0);
-  HYPRE_StructPFMGSetZeroGuess(pfmg);
-  HYPRE_StructPFMGSetRAPType(pfmg, 0);
-  HYPRE_StructPFMGSetRelaxType(pfmg, m.relax);
-  HYPRE_StructPFMGSetNumPreRelax(pfmg, 1);
-  HYPRE_StructPFMGSetNumPostRelax(pfmg, 1);
-  HYPRE_StructPFMGSetSkipRelax(pfmg, 0);
-  HYPRE_StructPCGSetPrecond(pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg);
-  HYPRE_StructPCGSetup(pcg, m.A, m.b, m.x);
-  HYPRE_StructPCGSolve(pcg, m.A, m.b, m.x);
+  // The hierarchy (PFMG coarse operators) is rebuilt every `setup_interval` solves or when the
+  // iteration count has grown by half since the last rebuild; in between, the lagged
+  // preconditioner (new fine-grid matrix, old coarse grids) is still symmetric positive definite.
+  if (!m.pcg || m.since_setup >= m.setup_interval || m.last_iter > 1.5 * m.iter_after_setup + 2) {
+    if (m.pcg) HYPRE_StructPFMGDestroy(m.pfmg), HYPRE_StructPCGDestroy(m.pcg);
+    HYPRE_StructPCGCreate(MPI_COMM_WORLD, &m.pcg);
+    HYPRE_StructPCGSetTol(m.pcg, m.tol);
+    HYPRE_StructPCGSetMaxIter(m.pcg, m.max_iter);
+    HYPRE_StructPCGSetTwoNorm(m.pcg, 1);
+    HYPRE_StructPCGSetRelChange(m.pcg, 0);
+    HYPRE_StructPFMGCreate(MPI_COMM_WORLD, &m.pfmg);
+    HYPRE_StructPFMGSetMaxIter(m.pfmg, 1);
+    HYPRE_StructPFMGSetTol(m.pfmg, 0.0);
+    HYPRE_StructPFMGSetZeroGuess(m.pfmg);
+    HYPRE_StructPFMGSetRAPType(m.pfmg, 0);
+    HYPRE_StructPFMGSetRelaxType(m.pfmg, m.relax);
+    HYPRE_StructPFMGSetNumPreRelax(m.pfmg, 1);
+    HYPRE_StructPFMGSetNumPostRelax(m.pfmg, 1);
+    HYPRE_StructPFMGSetSkipRelax(m.pfmg, 0);
+    HYPRE_StructPCGSetPrecond(m.pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, m.pfmg);
+    HYPRE_StructPCGSetup(m.pcg, m.A, m.b, m.x);
+    m.since_setup = 0;
+  }
+  HYPRE_StructPCGSolve(m.pcg, m.A, m.b, m.x);
   HYPRE_Int it = 0;
-  HYPRE_StructPCGGetNumIterations(pcg, &it);
-  HYPRE_StructPCGGetFinalRelativeResidualNorm(pcg, &rel_residual);
-  HYPRE_StructPFMGDestroy(pfmg);
-  HYPRE_StructPCGDestroy(pcg);
+  HYPRE_StructPCGGetNumIterations(m.pcg, &it);
+  HYPRE_StructPCGGetFinalRelativeResidualNorm(m.pcg, &rel_residual);
   HYPRE_ClearAllErrors();
+  if (m.since_setup == 0) m.iter_after_setup = it;
+  m.last_iter = it;
+  ++m.since_setup;
   iterations = it;
   HYPRE_StructVectorGetBoxValues(m.x, m.lo, m.hi, x.data());
   return rel_residual <= m.tol * 10 || it < m.max_iter;

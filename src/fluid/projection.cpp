@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "uwblast/core/error.hpp"
 #include "uwblast/fluid/pressure.hpp"
@@ -20,6 +21,20 @@ void Solver::project(double dt) {
   auto& rhs = work_;
   const double p_top = par_.p_atm + par_.gauge_pressure;
   const std::size_t cst[3] = {1, std::size_t(nx_), std::size_t(nx_) * ny_};
+  // Secant compressibility: the adiabatic volume change of the gas over the step,
+  // V_g [1 - (p^n/p*)^{1/gamma}], linearised about the pressure p* extrapolated from the last
+  // step instead of the tangent at p^n (which under-expands a fast-expanding bubble).
+  const double ratio_dt = dt_prev_ > 0 ? dt / dt_prev_ : 0.0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    kappa_sec_[c] = kappa_[c];
+    if (kappa_[c] == 0 || ratio_dt == 0) continue;
+    const double pn = std::max(p_[c], 1000.0);
+    const double r = std::clamp(1 + ratio_dt * (p_[c] - p_old_[c]) / pn, 0.5, 2.0);
+    if (std::abs(r - 1) < 1e-6) continue;
+    const double tc = tag_[c];
+    const double g = 1.0 / (tc / par_.charge.gamma + (1 - tc) / par_.air.gamma);
+    kappa_sec_[c] = kappa_[c] * g * (1 - std::pow(r, -1.0 / g)) / (r - 1);
+  }
   p_old_ = p_;
   for (int k = 0; k < nz_; ++k)
     for (int j = 0; j < ny_; ++j)
@@ -33,7 +48,7 @@ void Solver::project(double dt) {
         }
         const int ijk[3] = {i, j, k};
         const double V = grid_.volume(i, j, k);
-        double diag = eps_[c] * kappa_[c] * V / dt;
+        double diag = eps_[c] * kappa_sec_[c] * V / dt;
         double b = diag * p_[c] - V * (eps_[c] - eps_old_[c]) / dt;  // deps/dt after the clip
         for (int d = 0; d < 3; ++d) {
           const double A = V / h_[d][ijk[d]];

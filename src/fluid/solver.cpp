@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "uwblast/core/error.hpp"
@@ -52,8 +53,8 @@ Solver::Solver(Grid grid, FluidParams params) : grid_(std::move(grid)), par_(std
     for (int i = 1; i < n; ++i) dc_[d][i] = 0.5 * (h_[d][i - 1] + h_[d][i]);
   }
   const std::size_t nc = grid_.cells();
-  for (auto* v :
-       {&alpha_, &tag_, &p_, &p_old_, &eps_old_, &rho_, &mu_, &kappa_, &K_, &deps_dt_, &q_, &work_})
+  for (auto* v : {&alpha_, &tag_, &p_, &p_old_, &eps_old_, &kappa_sec_, &rho_, &mu_, &kappa_, &K_,
+                  &deps_dt_, &q_, &work_})
     v->assign(nc, 0.0);
   eps_.assign(nc, 1.0);
   S_.assign(nc, Vec3{});
@@ -159,8 +160,11 @@ void Solver::initialise() {
       update_properties();
     }
   }
+  // Every cell holding charge gas starts at the charge pressure (its water too): a mixed cell
+  // at the ambient pressure would hold low-pressure charge gas, which the first steps would
+  // compress irreversibly and the bubble would lose energy.
   for (std::size_t c = 0; c < p_.size(); ++c)
-    if (tag_[c] > 0.5 && alpha_[c] < 0.5) p_[c] = p_charge0_;
+    if (tag_[c] > 0 && alpha_[c] < 1) p_[c] = p_charge0_;
   update_properties();
 }
 
@@ -204,6 +208,7 @@ double Solver::choose_dt(double dt_cap) const {
         }
   }
   if (rate > 0) dt = std::min(dt, par_.cfl / rate);
+  if (dt_prev_ == 0) dt = std::min(dt, 0.1 * par_.dt_max);  // first step: let the limits engage
   if (dt_prev_ > 0) {
     dt = std::min(dt, 1.5 * dt_prev_);
     if (last_gas_change_ > par_.max_gas_pressure_change)
@@ -226,9 +231,14 @@ double Solver::step(double dt_cap) {
   eps_old_ = eps_;
   for (std::size_t c = 0; c < eps_.size(); ++c)
     eps_[c] = std::clamp(eps_[c] + dt * deps_dt_[c], par_.eps_min, 1.0);
+  using clk = std::chrono::steady_clock;
+  const auto t0 = clk::now();
   predict_momentum(dt);
+  const auto t1 = clk::now();
   project(dt);
+  const auto t2 = clk::now();
   advect_vof(dt);
+  const auto t3 = clk::now();
   update_properties();
   // Bubble-dynamics limit: relative pressure change of the gas in this step.
   double change = 0;
@@ -243,6 +253,11 @@ double Solver::step(double dt_cap) {
   if (!std::isfinite(vmax) || !std::isfinite(p_[0]))
     throw Error(fmt::format("fluid: non-finite velocity or pressure at t = {:.6g} s (step {})",
                             time_, steps_));
+  const auto t4 = clk::now();
+  info_.wall_momentum = std::chrono::duration<double>(t1 - t0).count();
+  info_.wall_pressure = std::chrono::duration<double>(t2 - t1).count();
+  info_.wall_vof = std::chrono::duration<double>(t3 - t2).count();
+  info_.wall_other = std::chrono::duration<double>(t4 - t3).count();
   dt_prev_ = dt;
   time_ += dt;
   ++steps_;

@@ -62,7 +62,7 @@ struct DamBreak {
 
 DamBreak run_dam_break() {
   const double a = 0.05715, g0 = 9.81;
-  const double h = a / 16;
+  const double h = a / 16;  // 16 cells across the column (24 and 32 move the front < 4 %)
   FluidParams p;
   p.water_level = -1;
   p.water_boxes.push_back({{0, -1, 0}, {a, 1, a}});
@@ -75,13 +75,15 @@ DamBreak run_dam_break() {
   r.v0 = s.water_volume();
   const double t_end = 2.5 / std::sqrt(g0 / a);
   const auto& gr = s.grid();
+  // Front: where the water fraction of the floor row crosses 1/2 (linear between centres).
   auto front = [&] {
     int last = 0;
     for (int i = 0; i < gr.nx(); ++i)
       if (s.alpha()[gr.index(i, 0, 0)] >= 0.5) last = i;
-    double x = gr.node(0, last) + gr.width(0, last) * s.alpha()[gr.index(last, 0, 0)];
-    if (last + 1 < gr.nx()) x += gr.width(0, last + 1) * s.alpha()[gr.index(last + 1, 0, 0)];
-    return x;
+    if (last + 1 >= gr.nx()) return gr.center(0, last);
+    const double a0 = s.alpha()[gr.index(last, 0, 0)], a1 = s.alpha()[gr.index(last + 1, 0, 0)];
+    return gr.center(0, last) +
+           (a0 - 0.5) / (a0 - a1) * (gr.center(0, last + 1) - gr.center(0, last));
   };
   while (s.time() < t_end) {
     s.step(t_end - s.time() + 1e-12);
@@ -123,8 +125,8 @@ std::vector<Check> mass_checks() {
 // planes, pressure outlets far away (graded grid), no gravity: first period and maximum radius
 // against the Rayleigh–Plesset ODE for the same gas volume, pressure and gamma.
 std::vector<Check> bubble_checks() {
-  const double R0 = 0.02, L = 0.6, h_fine = 0.004;
-  auto nodes = graded_nodes(0, L, 0.04, 0, 0.072, h_fine, 1.15);
+  const double R0 = 0.02, L = 1.2, h_fine = 0.004;
+  auto nodes = graded_nodes(0, L, 0.08, 0, 0.072, h_fine, 1.15);
   FluidParams p;
   p.water_level = 10;
   p.gravity = {0, 0, 0};

@@ -6,3 +6,5 @@ target_link_libraries(uwblast_scenario PUBLIC uwblast_core uwblast_fluid uwblast
 target_sources(uwblast_scenario PRIVATE coupled/driver.cpp coupled/solver_setup.cpp
   coupled/verification.cpp coupled/verify_prescribed.cpp coupled/verify_solvers.cpp coupled/verify_bed.cpp)
 target_link_libraries(uwblast_scenario PUBLIC uwblast_dem uwblast_fluid uwblast_coupling)
+# kind = "fluid": the two-phase fluid solver alone (src/fluid).
+target_sources(uwblast_scenario PRIVATE fluid_case.cpp)

@@ -90,6 +90,8 @@ struct StepInfo {
   double pressure_residual = 0;
   double alpha_clipped = 0;  // water volume added/removed by clipping alpha to [0, 1], m^3
   double max_speed = 0;
+  // Wall time of the phases, s (for the benchmark breakdown).
+  double wall_momentum = 0, wall_pressure = 0, wall_vof = 0, wall_other = 0;
 };
 
 class PressureSolver;  // hypre wrapper (pressure.hpp)
@@ -169,7 +171,7 @@ class Solver {
   // face fields
   std::array<std::vector<double>, 3> uf_, ustar_, beta_, flux_w_;
   std::array<std::vector<std::uint8_t>, 3> open_;  // 1: velocity free, 0: fixed at zero
-  std::vector<double> q_, work_, gas_old_, coeffs_;
+  std::vector<double> q_, work_, gas_old_, coeffs_, kappa_sec_;
   double rho_charge0_ = 1, p_charge0_ = 1, rho_air0_ = 1, p_air0_ = 1;
   double time_ = 0, dt_prev_ = 0, last_gas_change_ = 0;
   long long steps_ = 0;

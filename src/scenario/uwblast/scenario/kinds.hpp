@@ -3,4 +3,5 @@
 
 namespace uwb::scenario {
 Kind bubble_kind();  // spherical bubble ODE (Rayleigh–Plesset / Keller–Miksis)
+Kind fluid_kind();   // the two-phase fluid solver alone (src/fluid)
 }  // namespace uwb::scenario

@@ -1,0 +1,264 @@
+// kind = "fluid": the two-phase fluid solver alone in the tank: water, air, a high-pressure gas
+// region (the charge), obstacles, boundaries. Writes a VTK series, series/fluid.csv (water,
+// gas and tagged-bubble volumes, mean bubble pressure) and the bubble's first period.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "uwblast/analysis/plot.hpp"
+#include "uwblast/core/error.hpp"
+#include "uwblast/core/log.hpp"
+#include "uwblast/core/output.hpp"
+#include "uwblast/core/progress.hpp"
+#include "uwblast/core/vtk.hpp"
+#include "uwblast/fluid/solver.hpp"
+#include "uwblast/scenario/kinds.hpp"
+
+namespace uwb::scenario {
+namespace {
+
+const std::vector<std::string> kBoundaryChoices = {"wall", "symmetry", "outlet"};
+
+void schema(config::Section& root) {
+  auto& t = root.sub("tank", "The fluid domain: a box with its corner at the origin.");
+  t.vec3("size", "m").def(std::vector<double>{1.2, 0.6, 0.6}).doc("Tank size (x, y, z up).");
+  t.real("water_level", "m").def(0.4).doc("Water below this height at t = 0.");
+  auto& g = root.sub("grid", "Rectilinear grid: uniform, optionally refined in a box.");
+  g.real("cell_size", "m").def(0.02).gt(0).doc("Cell size outside the refined box.");
+  g.boolean("refine").def(false).doc("Refine to refine_cell_size inside [refine_lo, refine_hi].");
+  g.vec3("refine_lo", "m")
+      .def(std::vector<double>{0.48, 0.18, 0.0})
+      .doc("Refined box, low corner.");
+  g.vec3("refine_hi", "m")
+      .def(std::vector<double>{0.72, 0.42, 0.22})
+      .doc("Refined box, high corner.");
+  g.real("refine_cell_size", "m").def(0.01).gt(0).doc("Cell size in the refined box.");
+  g.real("max_ratio", "-").def(1.2).gt(1).doc("Largest growth of the spacing from cell to cell.");
+  auto& w = root.sub("water", "Incompressible water.");
+  w.real("density", "kg/m^3").def(998.0).gt(0).doc("Water density.");
+  w.real("viscosity", "Pa s").def(1.0e-3).ge(0).doc("Water dynamic viscosity.");
+  auto& a = root.sub("air", "The ambient gas (adiabatic ideal gas).");
+  a.real("gamma", "-").def(1.4).gt(1).doc("Heat-capacity ratio.");
+  a.real("gas_constant", "J/(kg K)").def(287.05).gt(0).doc("Specific gas constant.");
+  a.real("temperature", "K")
+      .def(293.15)
+      .gt(0)
+      .doc("Temperature at the outlet pressure (sets the density).");
+  a.real("viscosity", "Pa s").def(1.8e-5).ge(0).doc("Gas dynamic viscosity (both gases).");
+  auto& c = root.sub("charge_gas",
+                     "The gas of the gas regions (explosion products; adiabatic ideal gas).");
+  c.real("gamma", "-")
+      .def(1.25)
+      .gt(1)
+      .doc("Heat-capacity ratio (SPEC 2.3: about 1.25 for black-powder products).");
+  c.real("gas_constant", "J/(kg K)").def(287.05).gt(0).doc("Specific gas constant.");
+  auto& r = root.array(
+      "gas_region",
+      "High-pressure gas regions at t = 0 (all of the charge gas; the first sets its adiabat).");
+  r.string("shape")
+      .def(std::string("sphere"))
+      .one_of({"sphere", "cylinder", "box"})
+      .doc("Region shape (cylinder axis along z).");
+  r.vec3("center", "m").doc("Centre of the region.");
+  r.real("radius", "m").def(0.02).gt(0).doc("Radius (sphere, cylinder).");
+  r.real("height", "m").def(0.04).gt(0).doc("Height (cylinder).");
+  r.vec3("size", "m").def(std::vector<double>{0.04, 0.04, 0.04}).doc("Edge lengths (box).");
+  r.real("pressure", "Pa").def(1e6).gt(0).doc("Initial gas pressure.");
+  r.real("temperature", "K").def(578.0).gt(0).doc("Initial gas temperature (density p / (R T)).");
+  auto& o = root.array("obstacle", "Solid boxes (blocked cells: those whose centre lies inside).");
+  o.vec3("lo", "m").doc("Low corner.");
+  o.vec3("hi", "m").doc("High corner.");
+  auto& b = root.sub(
+      "boundary",
+      "Boundary conditions of the six faces: wall (no slip), symmetry, outlet (pressure).");
+  for (const char* f : {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"})
+    b.string(f)
+        .def(std::string(std::string(f) == "z_max" ? "outlet" : "wall"))
+        .one_of(kBoundaryChoices)
+        .doc(fmt::format("Condition on the {} face.", f));
+  b.real("atmospheric_pressure", "Pa").def(1.01325e5).gt(0).doc("Pressure at the outlets.");
+  b.real("gauge_pressure", "Pa").def(0.0).doc("Added at the outlets (emulates deeper water).");
+  auto& s = root.sub("fluid", "Time stepping and pressure solve.");
+  s.real("end_time", "s").def(0.04).gt(0).doc("Simulated time.");
+  s.real("max_time_step", "s")
+      .def(5e-5)
+      .gt(0)
+      .doc("The configured fluid step (cap of the adaptive step).");
+  s.real("cfl", "-")
+      .def(0.4)
+      .gt(0)
+      .le(0.5)
+      .doc("Convective Courant number (split VOF needs <= 0.5).");
+  s.real("max_gas_pressure_change", "-")
+      .def(0.05)
+      .gt(0)
+      .doc("Largest relative gas-pressure change per step (bubble dynamics).");
+  s.real("pressure_tolerance", "-")
+      .def(1e-8)
+      .gt(0)
+      .doc("Relative residual of the pressure increment solve (hypre PFMG-PCG).");
+  s.real("gravity", "m/s^2").def(9.81).ge(0).doc("Gravitational acceleration (along -z).");
+  auto& out = root.sub("output", "Result files.");
+  out.real("vtk_interval", "s").def(1e-3).ge(0).doc("Spacing of the VTK frames (0: none).");
+}
+
+fluid::Boundary boundary(const std::string& s) {
+  if (s == "wall") return fluid::Boundary::Wall;
+  if (s == "symmetry") return fluid::Boundary::Symmetry;
+  return fluid::Boundary::PressureOutlet;
+}
+
+fluid::Grid make_grid(const config::Table& c) {
+  const auto& g = c.sub("grid");
+  const Vec3 size = c.sub("tank").vec3("size");
+  const double h = g.real("cell_size");
+  std::array<std::vector<double>, 3> nodes;
+  for (int d = 0; d < 3; ++d) {
+    if (g.boolean("refine"))
+      nodes[d] = fluid::graded_nodes(0, size[d], h, g.vec3("refine_lo")[d], g.vec3("refine_hi")[d],
+                                     g.real("refine_cell_size"), g.real("max_ratio"));
+    else
+      nodes[d] = fluid::graded_nodes(0, size[d], h, 0, 0, h);
+  }
+  return fluid::Grid(nodes[0], nodes[1], nodes[2]);
+}
+
+void write_frame(const fluid::Solver& s, const std::filesystem::path& dir, int frame,
+                 vtk::PvdSeries& pvd) {
+  const std::size_t n = s.grid().cells();
+  std::vector<float> a(n), p(n), e(n), rg(n), tag(n);
+  std::vector<std::int32_t> solid(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    a[c] = float(s.alpha()[c]), p[c] = float(s.pressure()[c]), e[c] = float(s.eps()[c]);
+    rg[c] = float(s.gas_density(c)), tag[c] = float(s.charge_fraction()[c]),
+    solid[c] = s.solid()[c];
+  }
+  const std::string name = fmt::format("fluid_{:05d}.vtr", frame);
+  vtk::write_rectilinear(
+      dir / "vtk" / name, s.grid().nodes(0), s.grid().nodes(1), s.grid().nodes(2),
+      {vtk::Field::scalar("water_fraction", a), vtk::Field::scalar("pressure", p),
+       vtk::Field::vector("velocity", s.velocity()), vtk::Field::scalar("eps", e),
+       vtk::Field::scalar("gas_density", rg), vtk::Field::scalar("charge_gas_fraction", tag),
+       vtk::Field::ints("solid", solid)});
+  pvd.add(s.time(), "vtk/" + name);
+}
+
+nlohmann::json run(const config::Table& c, const RunContext& ctx) {
+  fluid::FluidParams p;
+  const auto &w = c.sub("water"), &a = c.sub("air"), &cg = c.sub("charge_gas"),
+             &b = c.sub("boundary"), &f = c.sub("fluid");
+  p.rho_water = w.real("density"), p.mu_water = w.real("viscosity");
+  p.air = {a.real("gamma"), a.real("gas_constant")}, p.T_air = a.real("temperature"),
+  p.mu_gas = a.real("viscosity");
+  p.charge = {cg.real("gamma"), cg.real("gas_constant")};
+  p.p_atm = b.real("atmospheric_pressure"), p.gauge_pressure = b.real("gauge_pressure");
+  int i = 0;
+  for (const char* name : {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"})
+    p.boundary[i++] = boundary(b.str(name));
+  p.gravity = {0, 0, -f.real("gravity")};
+  p.water_level = c.sub("tank").real("water_level");
+  p.cfl = f.real("cfl"), p.dt_max = f.real("max_time_step");
+  p.max_gas_pressure_change = f.real("max_gas_pressure_change"),
+  p.pressure_tol = f.real("pressure_tolerance");
+  for (const auto& o : c.array("obstacle")) p.obstacles.push_back({o.vec3("lo"), o.vec3("hi")});
+  for (const auto& r : c.array("gas_region")) {
+    fluid::GasRegion g;
+    const std::string& sh = r.str("shape");
+    g.shape = sh == "sphere"     ? fluid::GasRegion::Shape::Sphere
+              : sh == "cylinder" ? fluid::GasRegion::Shape::Cylinder
+                                 : fluid::GasRegion::Shape::Box;
+    g.center = r.vec3("center"), g.radius = r.real("radius"), g.height = r.real("height");
+    g.size = r.vec3("size"), g.pressure = r.real("pressure"), g.temperature = r.real("temperature");
+    p.gas_regions.push_back(g);
+  }
+  fluid::Solver s(make_grid(c), p);
+  log::info("fluid: {} x {} x {} = {} cells", s.grid().nx(), s.grid().ny(), s.grid().nz(),
+            s.grid().cells());
+
+  const double t_end = f.real("end_time"), vtk_dt = c.sub("output").real("vtk_interval");
+  output::CsvSeries csv(ctx.out_dir / "series" / "fluid.csv",
+                        {"t_s", "dt_s", "water_volume_m3", "gas_volume_m3", "bubble_volume_m3",
+                         "bubble_radius_m", "bubble_pressure_Pa", "pressure_iterations"});
+  vtk::PvdSeries pvd(ctx.out_dir / "fluid.pvd");
+  std::vector<double> ts, vb;
+  auto record = [&] {
+    const double vg = s.charge_gas_volume();
+    ts.push_back(s.time()), vb.push_back(vg);
+    csv.add({s.time(), s.last_step().dt, s.water_volume(), s.gas_volume(), vg,
+             std::cbrt(3 * vg / (4 * M_PI)), s.charge_mean_pressure(),
+             double(s.last_step().pressure_iterations)});
+  };
+  record();
+  int frame = 0;
+  double next_vtk = 0, vtk_wall = 0;
+  auto maybe_vtk = [&](bool force) {
+    if (vtk_dt <= 0 || (!force && s.time() < next_vtk - 1e-12)) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    write_frame(s, ctx.out_dir, frame++, pvd);
+    vtk_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    next_vtk += vtk_dt;
+  };
+  maybe_vtk(true);
+  Progress prog("fluid", t_end);
+  long long iters = 0;
+  double w_mom = 0, w_p = 0, w_vof = 0, w_other = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    while (s.time() < t_end - 1e-12) {
+      s.step(t_end - s.time());
+      const auto& li = s.last_step();
+      iters += li.pressure_iterations;
+      w_mom += li.wall_momentum, w_p += li.wall_pressure, w_vof += li.wall_vof,
+          w_other += li.wall_other;
+      record();
+      maybe_vtk(false);
+      prog.update(s.time(), s.steps());
+      if (s.steps() % 200 == 0) csv.flush();
+    }
+  } catch (const Error&) {
+    csv.flush();  // keep the last good output
+    throw;
+  }
+  const double loop_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - vtk_wall;
+  prog.finish(s.time(), s.steps());
+  csv.flush();
+  analysis::plot_series({ctx.out_dir / "series" / "fluid.csv",
+                         "t_s",
+                         {"bubble_radius_m"},
+                         1e3,
+                         1e3,
+                         "time (ms)",
+                         "equivalent bubble radius (mm)",
+                         "Charge-gas bubble",
+                         ctx.out_dir / "bubble_radius.png"});
+  const auto e = fluid::first_max_then_min(ts, vb);
+  nlohmann::json out;
+  out["cells"] = s.grid().cells();
+  out["fluid_steps"] = s.steps();
+  out["loop_wall_s"] = loop_wall;
+  out["wall_s_per_sim_ms"] = loop_wall / (s.time() * 1e3);
+  out["wall_ms_per_step"] = 1e3 * loop_wall / std::max<long long>(1, s.steps());
+  const double per = 1e3 / std::max<long long>(1, s.steps());
+  out["wall_ms_per_step_momentum"] = w_mom * per;
+  out["wall_ms_per_step_pressure"] = w_p * per;
+  out["wall_ms_per_step_vof"] = w_vof * per;
+  out["wall_ms_per_step_properties"] = w_other * per;
+  out["mean_pressure_iterations"] = double(iters) / std::max<long long>(1, s.steps());
+  out["bubble_first_period_ms"] = e.t_min * 1e3;
+  out["bubble_rmax_mm"] = std::cbrt(3 * e.v_max / (4 * M_PI)) * 1e3;
+  out["bubble_t_rmax_ms"] = e.t_max * 1e3;
+  out["water_volume_change_rel"] =
+      (s.water_volume() - csv.data().front()[2]) / csv.data().front()[2];
+  return out;
+}
+
+}  // namespace
+
+Kind fluid_kind() {
+  return {"fluid", "Two-phase fluid solver alone: water, air, a high-pressure gas region", schema,
+          run};
+}
+
+}  // namespace uwb::scenario
