@@ -17,9 +17,11 @@ using Coef = detail::PairCoef;
 /// turn slightly attractive at the end of a damped contact, as in EDEM and LIGGGHTS, which is
 /// what makes the rebound ratio equal e).
 struct HertzNormal {
-  static double force(const Coef& c, double delta, double sqrt_rd, double mstar, double vn) {
+  /// q = (R* delta)^1/4 and sqrt_m = sqrt(m*): sqrt(S_n m*) = sqrt(2 E*) q sqrt_m, one root less.
+  static double force(const Coef& c, double delta, double sqrt_rd, double q, double sqrt_m,
+                      double vn) {
     const double sn = 2.0 * c.e_star * sqrt_rd;
-    return (2.0 / 3.0) * sn * delta - c.damp * std::sqrt(sn * mstar) * vn;
+    return (2.0 / 3.0) * sn * delta - c.damp * c.sqrt_2e_star * q * sqrt_m * vn;
   }
   static double energy(const Coef& c, double delta, double sqrt_rd) {
     return (2.0 / 5.0) * (4.0 / 3.0) * c.e_star * sqrt_rd * delta * delta;  // 8/15 E* R*^1/2 d^5/2
@@ -30,8 +32,8 @@ struct HertzNormal {
 /// displacement (history, rotated into the current tangent plane), damping
 /// -2 sqrt(5/6) beta sqrt(S_t m*) v_t, Coulomb cap mu_s F_n (the spring is reset to the cap).
 struct MindlinTangential {
-  static Vec3 force(const Coef& c, double sqrt_rd, double mstar, double fn, const Vec3& n,
-                    const Vec3& vt, double dt, Vec3& shear) {
+  static Vec3 force(const Coef& c, double sqrt_rd, double q, double sqrt_m, double fn,
+                    const Vec3& n, const Vec3& vt, double dt, Vec3& shear) {
     // Keep the history in the tangent plane with its length (the contact rotates).
     const double s2 = norm2(shear);
     if (s2 > 0) {
@@ -41,7 +43,7 @@ struct MindlinTangential {
     }
     shear += vt * dt;
     const double st = 8.0 * c.g_star * sqrt_rd;
-    Vec3 ft = -st * shear - c.damp * std::sqrt(st * mstar) * vt;
+    Vec3 ft = -st * shear - (c.damp * c.sqrt_8g_star * q * sqrt_m) * vt;
     const double cap = c.mu_s * (fn > 0 ? fn : 0.0);
     const double f2 = norm2(ft);
     if (f2 > cap * cap) {
@@ -71,14 +73,16 @@ struct NoRolling {
 template <class Normal, class Tangential, class Rolling>
 struct Law {
   /// Force on b (normal + tangential) and rolling torque on b.
-  static void contact(const Coef& c, double delta, double rstar, double mstar, const Vec3& n,
+  /// sqrt_m = sqrt(m*), the square root of the effective mass.
+  static void contact(const Coef& c, double delta, double rstar, double sqrt_m, const Vec3& n,
                       const Vec3& v, const Vec3& w, double dt, Vec3& shear, Vec3& force,
                       Vec3& torque) {
     const double sqrt_rd = std::sqrt(rstar * delta);
+    const double q = std::sqrt(sqrt_rd);
     const double vn = dot(v, n);
     const Vec3 vt = v - vn * n;
-    const double fn = Normal::force(c, delta, sqrt_rd, mstar, vn);
-    const Vec3 ft = Tangential::force(c, sqrt_rd, mstar, fn, n, vt, dt, shear);
+    const double fn = Normal::force(c, delta, sqrt_rd, q, sqrt_m, vn);
+    const Vec3 ft = Tangential::force(c, sqrt_rd, q, sqrt_m, fn, n, vt, dt, shear);
     force = fn * n + ft;
     torque = Rolling::torque(c, fn, rstar, w);
   }

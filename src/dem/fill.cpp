@@ -1,8 +1,8 @@
 // Particle factories.
 #include "uwblast/dem/fill.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <unordered_map>
 
 #include "uwblast/core/error.hpp"
@@ -44,7 +44,8 @@ std::vector<int> lattice_fill(System& sys, const LatticeFill& f) {
     for (int j = 0; j < f.count[1]; ++j)
       for (int i = 0; i < f.count[0]; ++i) {
         const Vec3 x = f.first_centre + Vec3{i * f.spacing.x, j * f.spacing.y, k * f.spacing.z};
-        ids.push_back(sys.add_clump(f.template_index, x, f.orientation, f.velocity, {}, f.tag0 + k));
+        ids.push_back(
+            sys.add_clump(f.template_index, x, f.orientation, f.velocity, {}, f.tag0 + k));
       }
   return ids;
 }
@@ -74,12 +75,14 @@ std::vector<int> random_fill(System& sys, const RandomFill& f) {
     return (i << 42) | (j << 21) | k;
   };
   std::unordered_multimap<std::int64_t, int> grid;
-  for (std::size_t p = 0; p < placed.size(); ++p) grid.emplace(key(placed[p].x), static_cast<int>(p));
+  for (std::size_t p = 0; p < placed.size(); ++p)
+    grid.emplace(key(placed[p].x), static_cast<int>(p));
   Rng rng{f.seed};
   // Centres are kept a bounding radius inside the region.
   const Vec3 lo = f.lo + Vec3{rb, rb, rb}, hi = f.hi - Vec3{rb, rb, rb};
   const double rc = f.cylinder_radius - rb;
-  if (lo.z > hi.z || (f.cylinder_radius <= 0 && (lo.x > hi.x || lo.y > hi.y)) || (f.cylinder_radius > 0 && rc <= 0))
+  if (lo.z > hi.z || (f.cylinder_radius <= 0 && (lo.x > hi.x || lo.y > hi.y)) ||
+      (f.cylinder_radius > 0 && rc <= 0))
     throw Error("DEM random fill: the region is smaller than one clump");
   std::vector<int> ids;
   for (int n = 0; n < f.count; ++n) {
@@ -88,7 +91,8 @@ std::vector<int> random_fill(System& sys, const RandomFill& f) {
       Vec3 x;
       if (f.cylinder_radius > 0) {
         const double rr = rc * std::sqrt(rng.uniform()), th = 2 * M_PI * rng.uniform();
-        x = {f.centre.x + rr * std::cos(th), f.centre.y + rr * std::sin(th), lo.z + (hi.z - lo.z) * rng.uniform()};
+        x = {f.centre.x + rr * std::cos(th), f.centre.y + rr * std::sin(th),
+             lo.z + (hi.z - lo.z) * rng.uniform()};
       } else {
         x = {lo.x + (hi.x - lo.x) * rng.uniform(), lo.y + (hi.y - lo.y) * rng.uniform(),
              lo.z + (hi.z - lo.z) * rng.uniform()};
@@ -112,9 +116,10 @@ std::vector<int> random_fill(System& sys, const RandomFill& f) {
       }
     }
     if (!ok)
-      throw Error(fmt::format("DEM random fill: placed only {} of {} clumps in the region ({} tries each); "
-                              "enlarge the region or lower the count",
-                              n, f.count, f.max_tries));
+      throw Error(
+          fmt::format("DEM random fill: placed only {} of {} clumps in the region ({} tries each); "
+                      "enlarge the region or lower the count",
+                      n, f.count, f.max_tries));
   }
   return ids;
 }
@@ -126,7 +131,8 @@ double settle(System& sys, double max_time, double ke_per_clump, int check_steps
     const double ke = sys.energies().kinetic() / static_cast<double>(sys.num_clumps());
     if (ke < ke_per_clump) return sys.time() - t0;
   }
-  log::warn("DEM settle: mean kinetic energy per clump still above {:.3g} J after {:.3g} s", ke_per_clump, max_time);
+  log::warn("DEM settle: mean kinetic energy per clump still above {:.3g} J after {:.3g} s",
+            ke_per_clump, max_time);
   return sys.time() - t0;
 }
 

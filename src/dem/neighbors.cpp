@@ -11,17 +11,6 @@
 
 namespace uwb::dem {
 
-bool System::need_rebuild() const {
-  if (dirty_) return true;
-  const double half = 0.5 * params_.skin;
-  if (max_wall_speed_ * (time_ - wall_build_time_) > half) return true;
-  const int n = static_cast<int>(num_spheres());
-  double m2 = 0;  // a max is exact in any order
-#pragma omp parallel for schedule(static) reduction(max : m2) if (n > 512)
-  for (int s = 0; s < n; ++s) m2 = std::max(m2, norm2(sph_x_[s] - sph_x_build_[s]));
-  return m2 > half * half;
-}
-
 void System::rebuild() {
   ++rebuilds_;
   const int ns = static_cast<int>(num_spheres());
@@ -88,7 +77,6 @@ void System::rebuild() {
       }
     }
   };
-  std::vector<std::int32_t>& start = sph_pair_start_;  // reused below as the CSR start
   count_.assign(ns + 1, 0);
 #pragma omp parallel for schedule(dynamic, 256) if (ns > 512)
   for (int i = 0; i < ns; ++i) {
@@ -115,18 +103,19 @@ void System::rebuild() {
     for (int p = 0; p < np && o < no; ++p) {
       const long long key = static_cast<long long>(new_i_[p]) * ns + new_j_[p];
       while (o < no && static_cast<long long>(pair_i_[o]) * ns + pair_j_[o] < key) ++o;
-      if (o < no && static_cast<long long>(pair_i_[o]) * ns + pair_j_[o] == key) new_shear_[p] = pair_shear_[o];
+      if (o < no && static_cast<long long>(pair_i_[o]) * ns + pair_j_[o] == key)
+        new_shear_[p] = pair_shear_[o];
     }
   }
   pair_i_.swap(new_i_);
   pair_j_.swap(new_j_);
   pair_shear_.swap(new_shear_);
   pair_f_.assign(np, Vec3{});
-  pair_ti_.assign(np, Vec3{});
   pair_tj_.assign(np, Vec3{});
+  sph_ipair_start_.assign(count_.begin(), count_.begin() + ns + 1);
   pair_rsum_.resize(np);
   pair_rstar_.resize(np);
-  pair_mstar_.resize(np);
+  pair_sqrt_mstar_.resize(np);
   pair_coef_.resize(np);
   const int nm = static_cast<int>(materials_.size());
   for (int p = 0; p < np; ++p) {
@@ -135,20 +124,20 @@ void System::rebuild() {
     const double mi = mass_[sph_clump_[i]], mj = mass_[sph_clump_[j]];
     pair_rsum_[p] = ri + rj;
     pair_rstar_[p] = ri * rj / (ri + rj);
-    pair_mstar_[p] = mi * mj / (mi + mj);
+    pair_sqrt_mstar_[p] = std::sqrt(mi * mj / (mi + mj));
     pair_coef_[p] = static_cast<std::uint16_t>(sph_mat_[i] * nm + sph_mat_[j]);
   }
 
-  // --- per-sphere CSR of its pairs, in pair order (fixed summation order)
+  // --- per-sphere CSR of the pairs where it is j, in pair order (fixed summation order)
+  std::vector<std::int32_t>& start = sph_jpair_start_;
   start.assign(ns + 1, 0);
-  for (int p = 0; p < np; ++p) ++start[pair_i_[p] + 1], ++start[pair_j_[p] + 1];
+  for (int p = 0; p < np; ++p) ++start[pair_j_[p] + 1];
   for (int s = 0; s < ns; ++s) start[s + 1] += start[s];
-  sph_pair_entry_.resize(2 * static_cast<std::size_t>(np));
+  sph_jpair_entry_.resize(np);
   count_.assign(ns, 0);
   for (int p = 0; p < np; ++p) {
-    const int i = pair_i_[p], j = pair_j_[p];
-    sph_pair_entry_[start[i] + count_[i]++] = 2 * p;
-    sph_pair_entry_[start[j] + count_[j]++] = 2 * p + 1;
+    const int j = pair_j_[p];
+    sph_jpair_entry_[start[j] + count_[j]++] = p;
   }
 
   // --- wall candidates (gap below the skin), and history only for them

@@ -12,8 +12,8 @@ Recorder::Recorder(std::filesystem::path dir, double vtk_interval, double energy
       clumps_pvd_(dir_ / "particles" / "clumps.pvd"),
       spheres_pvd_(dir_ / "particles" / "spheres.pvd"),
       energy_(dir_ / "series" / "dem_energy.csv",
-              {"t_s", "kinetic_J", "kinetic_rotational_J", "potential_J", "elastic_J", "work_in_J", "dissipated_J",
-               "contacts", "rebuilds"}) {}
+              {"t_s", "kinetic_J", "kinetic_rotational_J", "potential_J", "elastic_J", "work_in_J",
+               "dissipated_J", "contacts", "rebuilds"}) {}
 
 void Recorder::sample(const System& sys) {
   const double t = sys.time(), eps = 1e-12;
@@ -66,8 +66,9 @@ void Recorder::write_vtk(const System& sys) {
 
 void Recorder::write_energy(const System& sys) {
   const Energies e = sys.energies();
-  energy_.add({sys.time(), e.kinetic_translational, e.kinetic_rotational, e.potential, e.elastic, e.work_in,
-               e.dissipated, static_cast<double>(sys.num_contacts()), static_cast<double>(sys.rebuilds())});
+  energy_.add({sys.time(), e.kinetic_translational, e.kinetic_rotational, e.potential, e.elastic,
+               e.work_in, e.dissipated, static_cast<double>(sys.num_contacts()),
+               static_cast<double>(sys.rebuilds())});
 }
 
 }  // namespace uwb::dem

@@ -2,9 +2,9 @@
 // splitting of the free rigid body for rotation) and the energy budget.
 #include "uwblast/dem/system.hpp"
 
+#include <fmt/format.h>
 #include <Eigen/Dense>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
@@ -72,9 +72,11 @@ int System::add_material(Material m) {
 
 void System::set_interaction(int a, int b, Interaction i) {
   const int n = static_cast<int>(materials_.size());
-  if (a < 0 || b < 0 || a >= n || b >= n) throw Error("DEM: set_interaction with an unknown material");
+  if (a < 0 || b < 0 || a >= n || b >= n)
+    throw Error("DEM: set_interaction with an unknown material");
   if (!(i.restitution > 0 && i.restitution <= 1)) throw Error("DEM: restitution must be in (0, 1]");
-  if (i.friction < 0 || i.rolling_friction < 0) throw Error("DEM: friction coefficients must be >= 0");
+  if (i.friction < 0 || i.rolling_friction < 0)
+    throw Error("DEM: friction coefficients must be >= 0");
   interactions_[a * n + b] = interactions_[b * n + a] = i;
   dirty_ = true;
 }
@@ -98,7 +100,8 @@ int System::add_template(Template t) {
     moments = {es.eigenvalues()(0), es.eigenvalues()(1), es.eigenvalues()(2)};
   }
   if (!(moments.x > 0 && moments.y > 0 && moments.z > 0))
-    throw Error(fmt::format("DEM template '{}': the inertia tensor must be positive definite", t.name));
+    throw Error(
+        fmt::format("DEM template '{}': the inertia tensor must be positive definite", t.name));
   templates_.push_back(std::move(t));
   tmpl_principal_.push_back(qp);
   tmpl_inertia_.push_back(moments);
@@ -106,7 +109,8 @@ int System::add_template(Template t) {
 }
 
 int System::add_clump(int ti, Vec3 x, Quat q, Vec3 v, Vec3 w, int tag) {
-  if (ti < 0 || ti >= static_cast<int>(templates_.size())) throw Error("DEM: add_clump with an unknown template");
+  if (ti < 0 || ti >= static_cast<int>(templates_.size()))
+    throw Error("DEM: add_clump with an unknown template");
   const Template& t = templates_[ti];
   const Quat qp = tmpl_principal_[ti];
   const int c = static_cast<int>(pos_.size());
@@ -115,6 +119,7 @@ int System::add_clump(int ti, Vec3 x, Quat q, Vec3 v, Vec3 w, int tag) {
   if (sph_begin_.empty()) sph_begin_.push_back(0);
   mass_.push_back(t.mass);
   inv_mass_.push_back(1.0 / t.mass);
+  sqrt_mass_.push_back(std::sqrt(t.mass));
   const Vec3 I = tmpl_inertia_[ti];
   inv_inertia_.push_back({1 / I.x, 1 / I.y, 1 / I.z});
   pos_.push_back(x);
@@ -219,10 +224,13 @@ void System::initialize() {
     dt_ = dt();
     const double tr = rayleigh_time();
     if (params_.dt > 0 && params_.dt > 0.3 * tr)
-      log::warn("DEM time step {:.3g} s is {:.0f} % of the Rayleigh time {:.3g} s (above 30 %: contacts may be unstable)",
-                params_.dt, 100 * params_.dt / tr, tr);
+      log::warn(
+          "DEM time step {:.3g} s is {:.0f} % of the Rayleigh time {:.3g} s (above 30 %: contacts "
+          "may be unstable)",
+          params_.dt, 100 * params_.dt / tr, tr);
     else
-      log::info("DEM time step {:.3g} s = {:.1f} % of the Rayleigh time {:.3g} s", dt_, 100 * dt_ / tr, tr);
+      log::info("DEM time step {:.3g} s = {:.1f} % of the Rayleigh time {:.3g} s", dt_,
+                100 * dt_ / tr, tr);
   }
   // Material pair constants.
   const std::size_t nm = materials_.size();
@@ -240,6 +248,8 @@ void System::initialize() {
       c.damp = -2 * std::sqrt(5.0 / 6.0) * le / std::sqrt(le * le + M_PI * M_PI);
       c.mu_s = in.friction;
       c.mu_r = in.rolling_friction;
+      c.sqrt_2e_star = std::sqrt(2 * c.e_star);
+      c.sqrt_8g_star = std::sqrt(8 * c.g_star);
     }
   if (nm > 65535) throw Error("DEM: too many materials");
   // Wall slots.
@@ -276,7 +286,6 @@ void System::initialize() {
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_active_[w] = walls_[w].active(time_);
   sph_f_.assign(num_spheres(), {});
   sph_t_.assign(num_spheres(), {});
-  sph_wall_power_.assign(num_spheres(), 0);
   sph_x_build_.assign(num_spheres(), Vec3{});
   update_spheres();
   rebuild();
@@ -299,47 +308,100 @@ Vec3 System::body_accel(int c) const {
   return a;
 }
 
-void System::kick(double h) {
-  const int n = static_cast<int>(num_clumps());
-#pragma omp parallel for schedule(static) if (n > 512)
-  for (int c = 0; c < n; ++c) {
-    const Vec3 f = f_contact_[c] + f_ext_[c] + mass_[c] * body_accel(c);
-    vel_[c] += (h * inv_mass_[c]) * f;
-    ang_mom_[c] += h * (t_contact_[c] + t_ext_[c]);
-  }
-}
-
-void System::drift(double h) {
+/// Pass 1 of a step over the clumps: half kick with the forces at t_n, drift, rotation, the
+/// angular velocity at the half step, the sphere positions. Returns the largest squared sphere
+/// displacement since the last neighbour build.
+double System::first_half(double h) {
   const int n = static_cast<int>(num_clumps());
   const Vec3 g = params_.gravity;
-#pragma omp parallel for schedule(static) if (n > 512)
+  const bool extra = !body_accels_.empty();
+  double m2 = 0;  // a max is exact in any order
+#pragma omp parallel for schedule(static) reduction(max : m2) if (n > 512)
   for (int c = 0; c < n; ++c) {
-    const Vec3 fb = f_ext_[c] + mass_[c] * (body_accel(c) - g);
-    const Vec3 w = omega_[c];
-    pos_[c] += h * vel_[c];
+    const Vec3 ab = extra ? body_accel(c) : g;
+    Vec3 v = vel_[c] + (0.5 * h * inv_mass_[c]) * (f_contact_[c] + f_ext_[c]) + (0.5 * h) * ab;
+    Vec3 L = ang_mom_[c] + (0.5 * h) * (t_contact_[c] + t_ext_[c]);
+    vel_[c] = v;
+    ang_mom_[c] = L;
+    // External work at the half step (gravity is in the potential instead).
+    clump_power_[c] = dot(f_ext_[c] + mass_[c] * (ab - g), v) + dot(t_ext_[c], omega_[c]);
+    const Vec3 x = pos_[c] + h * v;
+    pos_[c] = x;
     Quat q = quat_[c];
-    Vec3 lb = rotate_inv(q, ang_mom_[c]);
     const Vec3 ii = inv_inertia_[c];
+    Vec3 w;
     if (ii.x == ii.y && ii.y == ii.z) {
+      // Spherical top: omega = L / I in any frame, one exact rotation (world frame).
       double cc, soa;
-      q = q * quat_exp(lb * (ii.x * h), cc, soa);  // spherical top: one exact rotation
+      w = ii.x * L;
+      q = quat_exp(w * h, cc, soa) * q;
     } else {
       // Free rigid body split into exact rotations about the principal axes (symplectic, keeps
       // |L| exactly and the energy to O(dt^2) without drift).
+      Vec3 lb = rotate_inv(q, L);
       rotate_about_axis(0, lb.x * ii.x * 0.5 * h, q, lb);
       rotate_about_axis(1, lb.y * ii.y * 0.5 * h, q, lb);
       rotate_about_axis(2, lb.z * ii.z * h, q, lb);
       rotate_about_axis(1, lb.y * ii.y * 0.5 * h, q, lb);
       rotate_about_axis(0, lb.x * ii.x * 0.5 * h, q, lb);
+      lb = rotate_inv(q, L);
+      w = rotate(q, Vec3{lb.x * ii.x, lb.y * ii.y, lb.z * ii.z});
     }
-    quat_[c] = normalized(q);
-    // External work at the half step (gravity is in the potential instead).
-    clump_power_[c] = dot(fb, vel_[c]) + dot(t_ext_[c], w);
+    const double qn = 1 / std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    q = {q.w * qn, q.x * qn, q.y * qn, q.z * qn};
+    quat_[c] = q;
+    omega_[c] = w;
+    // Rotation matrix once per clump, then 9 multiply-adds per sphere.
+    const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z, xy = q.x * q.y, xz = q.x * q.z,
+                 yz = q.y * q.z, wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+    const double r00 = 1 - 2 * (yy + zz), r01 = 2 * (xy - wz), r02 = 2 * (xz + wy);
+    const double r10 = 2 * (xy + wz), r11 = 1 - 2 * (xx + zz), r12 = 2 * (yz - wx);
+    const double r20 = 2 * (xz - wy), r21 = 2 * (yz + wx), r22 = 1 - 2 * (xx + yy);
+    for (int s = sph_begin_[c]; s < sph_begin_[c + 1]; ++s) {
+      const Vec3 b = sph_body_[s];
+      const Vec3 arm{r00 * b.x + r01 * b.y + r02 * b.z, r10 * b.x + r11 * b.y + r12 * b.z,
+                     r20 * b.x + r21 * b.y + r22 * b.z};
+      sph_arm_[s] = arm;
+      sph_x_[s] = x + arm;
+      m2 = std::max(m2, norm2(sph_x_[s] - sph_x_build_[s]));
+    }
   }
   double power = 0;  // summed in a fixed order (deterministic)
   for (int c = 0; c < n; ++c) power += clump_power_[c];
   work_in_ += h * power;
-  time_ += h;
+  return m2;
+}
+
+/// Pass 2: the second half kick with the forces at t_n+1, the angular velocity and the
+/// reported orientation. Returns the first clump that is not finite or out of bounds, or -1.
+int System::second_half(double h) {
+  const int n = static_cast<int>(num_clumps());
+  const Vec3 g = params_.gravity, lo = params_.bounds_lo, hi = params_.bounds_hi;
+  const bool extra = !body_accels_.empty();
+  int bad = n;  // a min is exact in any order
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n > 512)
+  for (int c = 0; c < n; ++c) {
+    const Vec3 ab = extra ? body_accel(c) : g;
+    const Vec3 v =
+        vel_[c] + (0.5 * h * inv_mass_[c]) * (f_contact_[c] + f_ext_[c]) + (0.5 * h) * ab;
+    const Vec3 L = ang_mom_[c] + (0.5 * h) * (t_contact_[c] + t_ext_[c]);
+    vel_[c] = v;
+    ang_mom_[c] = L;
+    const Quat q = quat_[c];
+    const Vec3 ii = inv_inertia_[c];
+    if (ii.x == ii.y && ii.y == ii.z) {
+      omega_[c] = ii.x * L;
+    } else {
+      const Vec3 lb = rotate_inv(q, L);
+      omega_[c] = rotate(q, Vec3{lb.x * ii.x, lb.y * ii.y, lb.z * ii.z});
+    }
+    quat_out_[c] = q * tmpl_principal_[tmpl_[c]];
+    const Vec3 x = pos_[c];
+    if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z) || x.x < lo.x || x.y < lo.y ||
+        x.z < lo.z || x.x > hi.x || x.y > hi.y || x.z > hi.z)
+      bad = std::min(bad, c);
+  }
+  return bad < n ? bad : -1;
 }
 
 void System::update_omega() {
@@ -368,21 +430,14 @@ void System::update_spheres() {
   }
 }
 
-void System::check_state() const {
-  const int n = static_cast<int>(num_clumps());
-  int bad = -1;
-  for (int c = 0; c < n && bad < 0; ++c) {
-    const Vec3 x = pos_[c], v = vel_[c];
-    if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z)) bad = c;
-    else if (x.x < params_.bounds_lo.x || x.y < params_.bounds_lo.y || x.z < params_.bounds_lo.z ||
-             x.x > params_.bounds_hi.x || x.y > params_.bounds_hi.y || x.z > params_.bounds_hi.z)
-      bad = c;
-  }
-  if (bad >= 0) {
+void System::fail(int bad) const {
+  {
     const Vec3 x = pos_[bad], v = vel_[bad];
     throw Error(fmt::format(
-        "DEM: clump {} (tag {}) at t = {:.6g} s (step {}) has position ({:.4g}, {:.4g}, {:.4g}) m, velocity "
-        "({:.4g}, {:.4g}, {:.4g}) m/s: {} (time step too large, overlapping start, or a wall missing?)",
+        "DEM: clump {} (tag {}) at t = {:.6g} s (step {}) has position ({:.4g}, {:.4g}, {:.4g}) m, "
+        "velocity "
+        "({:.4g}, {:.4g}, {:.4g}) m/s: {} (time step too large, overlapping start, or a wall "
+        "missing?)",
         bad, tag_[bad], time_, steps_, x.x, x.y, x.z, v.x, v.y, v.z,
         std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z) ? "left the DEM bounds" : "not finite"));
   }
@@ -390,21 +445,20 @@ void System::check_state() const {
 
 void System::step() {
   prepare();
-  kick(0.5 * dt_);
-  drift(dt_);
-  update_omega();  // angular velocity at the half step, for the contact velocities
-  update_spheres();
+  const double m2 = first_half(dt_);
+  time_ += dt_;
   bool switched = false;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const char a = walls_[w].active(time_);
     if (a != wall_active_[w]) switched = true, wall_active_[w] = a;
   }
-  if (switched || need_rebuild()) rebuild();
+  const double half = 0.5 * params_.skin;
+  if (switched || m2 > half * half || max_wall_speed_ * (time_ - wall_build_time_) > half)
+    rebuild();
   compute_forces();
-  kick(0.5 * dt_);
-  update_omega();
+  const int bad = second_half(dt_);
   ++steps_;
-  check_state();
+  if (bad >= 0) fail(bad);
 }
 
 void System::advance(long long n) {

@@ -6,7 +6,9 @@
 
 namespace uwb::dem {
 
-double Template::equivalent_diameter() const { return std::cbrt(6.0 * volume / M_PI); }
+double Template::equivalent_diameter() const {
+  return std::cbrt(6.0 * volume / M_PI);
+}
 
 Template Template::from_spheres(std::string name, std::vector<SphereSpec> spheres, double density) {
   if (spheres.empty()) throw Error("DEM template '" + name + "': no spheres");
@@ -50,8 +52,10 @@ Template Template::cube_block(std::string name, double edge, double density, dou
   Template t;
   t.name = std::move(name);
   for (int k = 0; k < 8; ++k)
-    t.spheres.push_back({{(k & 1 ? 1 : -1) * offset, (k & 2 ? 1 : -1) * offset, (k & 4 ? 1 : -1) * offset},
-                         sphere_radius, material});
+    t.spheres.push_back(
+        {{(k & 1 ? 1 : -1) * offset, (k & 2 ? 1 : -1) * offset, (k & 4 ? 1 : -1) * offset},
+         sphere_radius,
+         material});
   t.volume = edge * edge * edge;
   t.mass = density * t.volume;
   const double i = t.mass * edge * edge / 6.0;
@@ -80,7 +84,8 @@ Wall Wall::box(std::string name, Vec3 lo, Vec3 hi, bool inside, int material) {
   return w;
 }
 
-Wall Wall::cylinder(std::string name, Vec3 base, Vec3 axis, double radius, double length, int material) {
+Wall Wall::cylinder(std::string name, Vec3 base, Vec3 axis, double radius, double length,
+                    int material) {
   Wall w;
   w.name = std::move(name);
   w.shape = WallShape::Cylinder;

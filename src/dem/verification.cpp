@@ -2,8 +2,8 @@
 // Coulomb friction on an incline, rolling friction; and the registration of all cases.
 #include "uwblast/dem/verification.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "verification_cases.hpp"
 
@@ -71,7 +71,8 @@ void hertz_theory(bool wall, double v, double& peak, double& duration) {
   const double mstar = wall ? m : m / 2, rstar = wall ? kRadius : kRadius / 2;
   const double estar = 1 / (2 * (1 - 0.25 * 0.25) / 2.12e10);
   peak = std::pow(15 * mstar * v * v / (16 * estar * std::sqrt(rstar)), 0.4);
-  // t = 2 (peak / v) int_0^1 (1 - x^5/2)^-1/2 dx, the integral = Gamma(2/5) Gamma(1/2) / (5/2 Gamma(9/10))
+  // t = 2 (peak / v) int_0^1 (1 - x^5/2)^-1/2 dx, the integral = Gamma(2/5) Gamma(1/2) / (5/2
+  // Gamma(9/10))
   const double integral = std::tgamma(0.4) * std::sqrt(M_PI) / (2.5 * std::tgamma(0.9));
   duration = 2 * peak / v * integral;
 }
@@ -85,9 +86,11 @@ std::vector<Check> hertz_impact() {
       double peak, dur;
       hertz_theory(wall, v, peak, dur);
       const Impact r = impact(wall, v, 1.0, dur / 100);
-      const std::string name = fmt::format("dem.hertz_impact.{}.v{:g}", wall ? "sphere_wall" : "sphere_sphere", v);
+      const std::string name =
+          fmt::format("dem.hertz_impact.{}.v{:g}", wall ? "sphere_wall" : "sphere_sphere", v);
       out.push_back(Check::rel(name + ".duration", r.duration * 1e6, dur * 1e6, 0.02, "us"));
-      out.push_back(Check::rel(name + ".peak_overlap", r.peak_overlap * 1e6, peak * 1e6, 0.02, "um"));
+      out.push_back(
+          Check::rel(name + ".peak_overlap", r.peak_overlap * 1e6, peak * 1e6, 0.02, "um"));
     }
   return out;
 }
@@ -100,7 +103,8 @@ std::vector<Check> restitution() {
         double peak, dur;
         hertz_theory(wall, v, peak, dur);
         const Impact r = impact(wall, v, e, dur / 100);
-        out.push_back(Check::rel(fmt::format("dem.restitution.{}.e{:g}_v{:g}", wall ? "sphere_wall" : "sphere_sphere", e, v),
+        out.push_back(Check::rel(fmt::format("dem.restitution.{}.e{:g}_v{:g}",
+                                             wall ? "sphere_wall" : "sphere_sphere", e, v),
                                  r.rebound, e, 0.03, "-"));
       }
   return out;
@@ -120,14 +124,15 @@ std::vector<Check> friction_incline() {
     s.add_clump(t, {0, 0, 5e-3});
     if (ratio < 1) {
       s.advance(200000);  // 0.2 s
-      out.push_back(Check::abs("dem.friction_incline.stick_creep", std::abs(s.position()[0].x) * 1e3, 0.0, 0.1, "mm"));
+      out.push_back(Check::abs("dem.friction_incline.stick_creep",
+                               std::abs(s.position()[0].x) * 1e3, 0.0, 0.1, "mm"));
     } else {
       s.advance(20000);  // past the start-up transient
       const double t1 = s.time(), v1 = s.velocity()[0].x;
       s.advance(80000);
       const double a = (s.velocity()[0].x - v1) / (s.time() - t1);
-      out.push_back(Check::rel("dem.friction_incline.slide_acceleration", a, g * (std::sin(th) - mu * std::cos(th)), 0.03,
-                               "m/s^2"));
+      out.push_back(Check::rel("dem.friction_incline.slide_acceleration", a,
+                               g * (std::sin(th) - mu * std::cos(th)), 0.03, "m/s^2"));
     }
   }
   return out;
@@ -150,23 +155,30 @@ std::vector<Check> rolling_friction() {
   const long long max_steps = static_cast<long long>(10.0 / s.dt());
   for (long long n = 0; n < max_steps && s.velocity()[0].x > 0; ++n) s.step();
   const double d = s.position()[0].x - x0;
-  return {Check::rel("dem.rolling_friction.stop_distance", d * 1e3, v0 * v0 / (2 * (5.0 / 7.0) * mur * g) * 1e3, 0.05,
-                     "mm")};
+  return {Check::rel("dem.rolling_friction.stop_distance", d * 1e3,
+                     v0 * v0 / (2 * (5.0 / 7.0) * mur * g) * 1e3, 0.05, "mm")};
 }
 
 }  // namespace verify
 
 void register_validation(validation::Registry& reg) {
   using namespace verify;
-  reg.add({"dem.hertz_impact", "elastic sphere-sphere / sphere-wall impacts: duration, peak overlap vs Hertz", true,
+  reg.add({"dem.hertz_impact",
+           "elastic sphere-sphere / sphere-wall impacts: duration, peak overlap vs Hertz", true,
            hertz_impact});
-  reg.add({"dem.restitution", "rebound ratio vs the restitution coefficient e = 0.12, 0.5, 0.9", true, restitution});
-  reg.add({"dem.friction_incline", "8-sphere block on an incline: sticks at 0.9 mu, slides at g(sin - mu cos)", true,
+  reg.add({"dem.restitution", "rebound ratio vs the restitution coefficient e = 0.12, 0.5, 0.9",
+           true, restitution});
+  reg.add({"dem.friction_incline",
+           "8-sphere block on an incline: sticks at 0.9 mu, slides at g(sin - mu cos)", true,
            friction_incline});
-  reg.add({"dem.rolling_friction", "rolling ball stops at v0^2 / (2 (5/7) mu_r g)", true, rolling_friction});
-  reg.add({"dem.free_rotation", "torque-free asymmetric clump keeps energy and angular momentum", true, free_rotation});
-  reg.add({"dem.elastic_gas", "frictionless elastic spheres in a closed box conserve energy", true, elastic_gas});
-  reg.add({"dem.stack_at_rest", "the 1331-block stack in the closed cavity stays at rest", false, stack_at_rest});
+  reg.add({"dem.rolling_friction", "rolling ball stops at v0^2 / (2 (5/7) mu_r g)", true,
+           rolling_friction});
+  reg.add({"dem.free_rotation", "torque-free asymmetric clump keeps energy and angular momentum",
+           true, free_rotation});
+  reg.add({"dem.elastic_gas", "frictionless elastic spheres in a closed box conserve energy", true,
+           elastic_gas});
+  reg.add({"dem.stack_at_rest", "the 1331-block stack in the closed cavity stays at rest", false,
+           stack_at_rest});
 }
 
 }  // namespace uwb::dem

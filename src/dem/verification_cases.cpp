@@ -16,8 +16,12 @@ std::vector<Check> free_rotation() {
   p.dt = 1e-5;
   System s = bench_system(p, {});
   // An asymmetric clump: four unequal spheres off any symmetry (a full inertia tensor).
-  const Template t = Template::from_spheres(
-      "asym", {{{0, 0, 0}, 3e-3}, {{5e-3, 0, 0}, 2e-3}, {{0, 4e-3, 1e-3}, 1.5e-3}, {{-1e-3, -2e-3, 4e-3}, 1e-3}}, 2100);
+  const Template t = Template::from_spheres("asym",
+                                            {{{0, 0, 0}, 3e-3},
+                                             {{5e-3, 0, 0}, 2e-3},
+                                             {{0, 4e-3, 1e-3}, 1.5e-3},
+                                             {{-1e-3, -2e-3, 4e-3}, 1e-3}},
+                                            2100);
   const int ti = s.add_template(t);
   s.add_clump(ti, {}, normalized(Quat{0.9, 0.1, -0.3, 0.2}), {}, {3, 1, 2});
   s.step();
@@ -69,7 +73,8 @@ std::vector<Check> elastic_gas() {
   }
   return {Check::abs("dem.elastic_gas.energy_rel_drift", de, 0, 1e-3, "-"),
           // the gas must really collide (else conservation is trivial)
-          Check::abs("dem.elastic_gas.contacts_sampled_positive", collisions_seen > 100 ? 1.0 : 0.0, 1.0, 0.0, "-")};
+          Check::abs("dem.elastic_gas.contacts_sampled_positive", collisions_seen > 100 ? 1.0 : 0.0,
+                     1.0, 0.0, "-")};
 }
 
 std::vector<Check> stack_at_rest() {
@@ -95,9 +100,11 @@ std::vector<Check> stack_at_rest() {
   const std::vector<Vec3> x0 = s.position();
   s.advance(100000);  // 0.1 s
   double drift = 0;
-  for (std::size_t c = 0; c < x0.size(); ++c) drift = std::max(drift, norm(s.position()[c] - x0[c]));
-  return {Check::abs("dem.stack_at_rest.max_drift", drift * 1e3, 0, 0.1, "mm"),
-          Check::abs("dem.stack_at_rest.clumps", static_cast<double>(s.num_clumps()), 1331, 0, "-")};
+  for (std::size_t c = 0; c < x0.size(); ++c)
+    drift = std::max(drift, norm(s.position()[c] - x0[c]));
+  return {
+      Check::abs("dem.stack_at_rest.max_drift", drift * 1e3, 0, 0.1, "mm"),
+      Check::abs("dem.stack_at_rest.clumps", static_cast<double>(s.num_clumps()), 1331, 0, "-")};
 }
 
 }  // namespace uwb::dem::verify

@@ -18,7 +18,8 @@ inline double slot_gap(const WallSlot& s, const Vec3& shift, const Vec3& x, doub
     }
     case WallSlot::BoxOutside: {
       const Vec3 hi = s.hi + shift;
-      const Vec3 c{std::clamp(x.x, p.x, hi.x), std::clamp(x.y, p.y, hi.y), std::clamp(x.z, p.z, hi.z)};
+      const Vec3 c{std::clamp(x.x, p.x, hi.x), std::clamp(x.y, p.y, hi.y),
+                   std::clamp(x.z, p.z, hi.z)};
       const Vec3 d = x - c;
       const double dist = norm(d);
       if (dist > 0) {

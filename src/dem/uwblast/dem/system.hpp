@@ -31,6 +31,7 @@ struct PairCoef {
   double g_star = 0;  // 1 / (2 (2 - nu_a)(1 + nu_a)/E_a + 2 (2 - nu_b)(1 + nu_b)/E_b)
   double damp = 0;    // -2 sqrt(5/6) beta, beta = ln e / sqrt(ln^2 e + pi^2)  (>= 0)
   double mu_s = 0, mu_r = 0;
+  double sqrt_2e_star = 0, sqrt_8g_star = 0;  // for the damping: sqrt(S m*) without a root per term
 };
 /// One contact surface of a wall (a box seen from inside has six planes).
 struct WallSlot {
@@ -86,7 +87,7 @@ class System {
   std::size_t num_clumps() const { return pos_.size(); }
   std::size_t num_spheres() const { return sph_clump_.size(); }
   std::size_t num_pairs() const { return pair_i_.size(); }  // candidate pairs in the list
-  std::size_t num_contacts() const;                          // pairs and wall contacts touching
+  std::size_t num_contacts() const;                         // pairs and wall contacts touching
 
   const std::vector<Vec3>& position() const { return pos_; }
   const std::vector<Vec3>& velocity() const { return vel_; }
@@ -122,16 +123,16 @@ class System {
   using Slot = detail::WallSlot;
   void initialize();
   void update_spheres();
-  bool need_rebuild() const;
   void rebuild();
   void compute_forces();
-  template <class Law> void pair_forces(const Law& law);
-  template <class Law> void sphere_sums(const Law& law);
-  void clump_sums();
-  void kick(double h);
-  void drift(double h);
+  template <class Law>
+  void pair_forces(const Law& law);
+  template <class Law>
+  void clump_sums(const Law& law);
+  double first_half(double h);
+  int second_half(double h);
   void update_omega();
-  void check_state() const;
+  [[noreturn]] void fail(int clump) const;
   Vec3 body_accel(int c) const;
 
   Params params_;
@@ -144,8 +145,8 @@ class System {
   std::vector<Interaction> interactions_;  // [a * n + b]
   std::vector<Coef> coefs_;
   std::vector<Template> templates_;
-  std::vector<Quat> tmpl_principal_;       // template frame -> principal frame
-  std::vector<Vec3> tmpl_inertia_;         // principal moments
+  std::vector<Quat> tmpl_principal_;  // template frame -> principal frame
+  std::vector<Vec3> tmpl_inertia_;    // principal moments
   std::vector<Wall> walls_;
   std::vector<Slot> slots_;
   std::vector<char> wall_active_;
@@ -153,27 +154,28 @@ class System {
 
   // Clumps (SoA, one entry per clump).
   std::vector<int> tmpl_, tag_, sph_begin_;
-  std::vector<double> mass_, inv_mass_;
-  std::vector<Vec3> inv_inertia_;          // principal
+  std::vector<double> mass_, inv_mass_, sqrt_mass_;
+  std::vector<Vec3> inv_inertia_;  // principal
   std::vector<Vec3> pos_, vel_, omega_, ang_mom_;
-  std::vector<Quat> quat_, quat_out_;      // principal frame -> world; template frame -> world
+  std::vector<Quat> quat_, quat_out_;  // principal frame -> world; template frame -> world
   std::vector<Vec3> f_ext_, t_ext_, f_contact_, t_contact_;
   std::vector<double> clump_wall_power_, clump_power_;
 
   // Spheres (SoA, contiguous per clump).
   std::vector<int> sph_clump_, sph_mat_;
   std::vector<double> sph_r_;
-  std::vector<Vec3> sph_body_;             // offset in the principal frame
+  std::vector<Vec3> sph_body_;  // offset in the principal frame
   std::vector<Vec3> sph_x_, sph_arm_, sph_x_build_;
-  std::vector<Vec3> sph_f_, sph_t_;
-  std::vector<double> sph_wall_power_;
+  std::vector<Vec3> sph_f_, sph_t_;  // i-side sums of the pair loop
 
   // Sphere pairs (half list, i < j, different clumps), sorted by (i, j).
   std::vector<std::int32_t> pair_i_, pair_j_;
   std::vector<std::uint16_t> pair_coef_;
-  std::vector<double> pair_rsum_, pair_rstar_, pair_mstar_;
-  std::vector<Vec3> pair_shear_, pair_f_, pair_ti_, pair_tj_;
-  std::vector<std::int32_t> sph_pair_start_, sph_pair_entry_;  // CSR: 2p (as i) or 2p+1 (as j)
+  std::vector<double> pair_rsum_, pair_rstar_, pair_sqrt_mstar_;
+  std::vector<Vec3> pair_shear_, pair_f_,
+      pair_tj_;                                // force and torque on j (i gets its share at once)
+  std::vector<std::int32_t> sph_ipair_start_;  // pairs of sphere i: [start_i, start_i+1)
+  std::vector<std::int32_t> sph_jpair_start_, sph_jpair_entry_;  // CSR of the pairs where s is j
   // Wall candidates per sphere (CSR of slot ids) and the tangential history [slot][sphere].
   std::vector<std::int32_t> sph_slot_start_, sph_slot_entry_;
   std::vector<Vec3> wall_shear_;

@@ -27,9 +27,9 @@ struct Interaction {
 /// The contact law, assembled from named sub-models (SPEC 2.1). New sub-models are added in
 /// contact_law.hpp and dispatched in forces.cpp; nothing else changes.
 struct ContactModel {
-  std::string normal = "hertz";          // hertz: Hertz with EDEM's restitution damping
-  std::string tangential = "mindlin";    // mindlin: Mindlin no-slip spring with history, Coulomb cap
-  std::string rolling = "cdt";           // cdt: constant directional torque; none
+  std::string normal = "hertz";        // hertz: Hertz with EDEM's restitution damping
+  std::string tangential = "mindlin";  // mindlin: Mindlin no-slip spring with history, Coulomb cap
+  std::string rolling = "cdt";         // cdt: constant directional torque; none
 };
 
 /// One sphere of a clump template, in the template frame (offset from the centre of mass).
@@ -42,12 +42,12 @@ struct SphereSpec {
 /// A rigid clump template. A single sphere is a clump of one.
 struct Template {
   std::string name;
-  std::vector<SphereSpec> spheres;      // offsets from the centre of mass
-  double mass = 0;                      // kg
-  std::array<double, 6> inertia{};      // about the centre of mass: Ixx Iyy Izz Ixy Ixz Iyz (kg m^2)
-  double volume = 0;                    // displaced fluid volume (m^3); also sets the density
-                                        // used in the Rayleigh time (mass / volume)
-  double equivalent_diameter() const;   // (6 V / pi)^(1/3)
+  std::vector<SphereSpec> spheres;     // offsets from the centre of mass
+  double mass = 0;                     // kg
+  std::array<double, 6> inertia{};     // about the centre of mass: Ixx Iyy Izz Ixy Ixz Iyz (kg m^2)
+  double volume = 0;                   // displaced fluid volume (m^3); also sets the density
+                                       // used in the Rayleigh time (mass / volume)
+  double equivalent_diameter() const;  // (6 V / pi)^(1/3)
 
   /// Spheres of one density: mass, centre of mass (offsets are shifted to it) and inertia
   /// of the union, overlaps counted twice (exact for touching or separate spheres).
@@ -68,13 +68,13 @@ struct Wall {
   std::string name;
   WallShape shape = WallShape::Plane;
   int material = 0;
-  Vec3 point;             // plane: a point on it; box: low corner; cylinder: centre of the base
-  Vec3 normal{0, 0, 1};   // plane: unit normal towards the particles; cylinder: unit axis
-  Vec3 hi;                // box: high corner
-  bool inside = true;     // box: particles inside (6 faces) or outside (a solid block)
-  double radius = 0;      // cylinder: radius of the (thin, two-sided) shell
-  double length = 0;      // cylinder: length along the axis from `point`
-  Vec3 velocity;          // m/s
+  Vec3 point;            // plane: a point on it; box: low corner; cylinder: centre of the base
+  Vec3 normal{0, 0, 1};  // plane: unit normal towards the particles; cylinder: unit axis
+  Vec3 hi;               // box: high corner
+  bool inside = true;    // box: particles inside (6 faces) or outside (a solid block)
+  double radius = 0;     // cylinder: radius of the (thin, two-sided) shell
+  double length = 0;     // cylinder: length along the axis from `point`
+  Vec3 velocity;         // m/s
   double t_on = -std::numeric_limits<double>::infinity();
   double t_off = std::numeric_limits<double>::infinity();
 

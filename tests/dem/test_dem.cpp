@@ -1,0 +1,224 @@
+// Unit tests of the DEM engine: templates, wall geometry, the contact law's pieces, lists and
+// history across rebuilds, determinism across thread counts, walls that move or switch off.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+
+#include "uwblast/core/log.hpp"
+#include "uwblast/dem/fill.hpp"
+#include "uwblast/dem/system.hpp"
+
+using namespace uwb;
+using namespace uwb::dem;
+
+namespace {
+System concrete(Params p = {}, Interaction in = {}) {
+  System s(p);
+  s.add_material({"concrete", 2.12e10, 0.25});
+  s.set_interaction(0, 0, in);
+  return s;
+}
+}  // namespace
+
+TEST(DemTemplate, SphereAndCube) {
+  const Template b = Template::sphere("b", 0.01, 1000);
+  EXPECT_NEAR(b.mass, 1000 * 4.0 / 3.0 * M_PI * 1e-6, 1e-12);
+  EXPECT_NEAR(b.inertia[0], 0.4 * b.mass * 1e-4, 1e-15);
+  EXPECT_NEAR(b.equivalent_diameter(), 0.02, 1e-12);
+  const Template c = Template::cube_block("c", 0.01, 2100, 2.5e-3, 2.5e-3);
+  EXPECT_EQ(c.spheres.size(), 8u);
+  EXPECT_NEAR(c.mass, 2.1e-3, 1e-15);
+  EXPECT_NEAR(c.volume, 1e-6, 1e-18);
+  EXPECT_NEAR(c.inertia[2], 2.1e-3 * 1e-4 / 6, 1e-15);
+}
+
+TEST(DemTemplate, CentreOfMassAndParallelAxis) {
+  // Two equal spheres at x = 0 and x = 2: centre at 1, Iyy = 2 (2/5 m r^2 + m 1^2).
+  const Template t = Template::from_spheres("pair", {{{0, 0, 0}, 0.5}, {{2, 0, 0}, 0.5}}, 1.0);
+  const double m = 4.0 / 3.0 * M_PI * 0.125;
+  EXPECT_NEAR(t.spheres[0].offset.x, -1, 1e-14);
+  EXPECT_NEAR(t.inertia[1], 2 * (0.4 * m * 0.25 + m), 1e-12);
+  EXPECT_NEAR(t.inertia[0], 2 * 0.4 * m * 0.25, 1e-12);
+}
+
+TEST(DemSystem, RayleighTimeOfTheBenchBlock) {
+  System s = concrete();
+  s.add_clump(s.add_template(Template::cube_block("c", 0.01, 2100, 2.5e-3, 2.5e-3)), {0, 0, 0.1});
+  // LIGGGHTS reports dt = 1e-6 s as 23.5 % of the Rayleigh time for this block.
+  EXPECT_NEAR(1e-6 / s.rayleigh_time(), 0.235, 0.001);
+}
+
+TEST(DemSystem, WarnsAboveThirtyPercentOfRayleigh) {
+  Params p;
+  p.dt = 2e-6;  // 47 %
+  System s = concrete(p);
+  s.add_clump(s.add_template(Template::sphere("b", 2.5e-3, 2100)), {0, 0, 1});
+  const int before = log::warning_count();
+  s.step();
+  EXPECT_EQ(log::warning_count(), before + 1);
+}
+
+TEST(DemSystem, ExternalForceGivesNewtonsSecondLaw) {
+  Params p;
+  p.gravity = {};
+  p.dt = 1e-5;
+  System s = concrete(p);
+  s.add_clump(s.add_template(Template::cube_block("c", 0.01, 2100, 2.5e-3, 2.5e-3)), {});
+  s.external_force()[0] = {2.1e-3, 0, 0};   // a = 1 m/s^2
+  s.external_torque()[0] = {0, 0, 3.5e-8};  // I = 3.5e-8: alpha = 1 rad/s^2
+  s.advance(1000);
+  EXPECT_NEAR(s.velocity()[0].x, 0.01, 1e-12);
+  EXPECT_NEAR(s.position()[0].x, 0.5 * 0.01 * 0.01, 1e-12);
+  EXPECT_NEAR(s.angular_velocity()[0].z, 0.01, 1e-9);
+  EXPECT_NEAR(s.energies().work_in, 0.5 * 2.1e-3 * 1e-4 + 0.5 * 3.5e-8 * 1e-4, 1e-12);
+}
+
+TEST(DemWalls, PlaneStopsAFallingSphereAndSwitchesOff) {
+  Params p;
+  p.dt = 1e-6;
+  System s = concrete(p);
+  Wall floor = Wall::plane("floor", {}, {0, 0, 1});
+  floor.t_off = 0.02;
+  s.add_wall(floor);
+  s.add_clump(s.add_template(Template::sphere("b", 2.5e-3, 2100)), {0, 0, 2.5e-3});
+  s.advance(15000);
+  EXPECT_NEAR(s.position()[0].z, 2.5e-3, 1e-6);  // rests (up to the Hertz overlap)
+  s.advance(10000);                              // released at 20 ms, falls 5 ms
+  EXPECT_LT(s.velocity()[0].z, -0.04);
+}
+
+TEST(DemWalls, MovingPlanePushesASphere) {
+  Params p;
+  p.gravity = {};
+  p.dt = 1e-6;
+  System s = concrete(p, {0.5, 0.5, 0.0});
+  Wall pusher = Wall::plane("pusher", {0, 0, 0}, {1, 0, 0});
+  pusher.velocity = {0.2, 0, 0};
+  s.add_wall(pusher);
+  s.add_clump(s.add_template(Template::sphere("b", 2.5e-3, 2100)), {2.6e-3, 0, 0});
+  s.advance(5000);
+  EXPECT_GT(s.velocity()[0].x, 0.15);    // pushed away at about the wall speed or faster
+  EXPECT_GT(s.energies().work_in, 0.0);  // the moving wall did work
+}
+
+TEST(DemWalls, BoxOutsideAndCylinderShellHoldSpheres) {
+  Params p;
+  p.dt = 1e-6;
+  System s = concrete(p);
+  s.add_wall(Wall::box("block", {-0.05, -0.05, -0.05}, {0.05, 0.05, 0.0}, false));  // a solid table
+  s.add_wall(Wall::cylinder("tube", {0, 0, 0}, {0, 0, 1}, 0.01, 0.05));
+  const int t = s.add_template(Template::sphere("b", 2.5e-3, 2100));
+  s.add_clump(t, {0.0, 0.0, 2.5e-3});                 // on the table inside the tube
+  s.add_clump(t, {0.0, 0.0, 0.03}, {}, {1.0, 0, 0});  // thrown against the tube wall
+  s.advance(30000);
+  EXPECT_NEAR(s.position()[0].z, 2.5e-3, 1e-5);
+  const Vec3 x = s.position()[1];
+  EXPECT_LT(std::hypot(x.x, x.y), 0.01 - 2.4e-3);  // still inside the shell
+}
+
+TEST(DemLists, HistorySurvivesRebuilds) {
+  // A block sliding over a floor of blocks: a tiny skin rebuilds the lists all the time, a large
+  // one rarely; with the tangential history carried by the pair key the two agree to round-off.
+  auto run = [](double skin) {
+    Params p;
+    p.dt = 1e-6;
+    p.skin = skin;
+    System s = concrete(p);
+    s.add_wall(Wall::plane("floor", {}, {0, 0, 1}));
+    const int t = s.add_template(Template::cube_block("c", 0.01, 2100, 2.5e-3, 2.5e-3));
+    for (int i = 0; i < 6; ++i) s.add_clump(t, {0.01 * i, 0, 0.005});
+    s.add_clump(t, {0.0, 0, 0.015}, {}, {0.3, 0, 0});
+    s.advance(20000);
+    return std::pair{s.position().back(), s.rebuilds()};
+  };
+  const auto [a, na] = run(2e-5);
+  const auto [b, nb] = run(2e-3);
+  EXPECT_GT(na, 10 * nb);
+  EXPECT_NEAR(a.x, b.x, 1e-9);
+  EXPECT_NEAR(a.z, b.z, 1e-9);
+}
+
+TEST(DemLists, NoContactsInsideAClump) {
+  System s = concrete();
+  s.add_clump(s.add_template(Template::cube_block("c", 0.01, 2100, 2.5e-3, 2.5e-3)), {0, 0, 1});
+  s.prepare();
+  EXPECT_EQ(s.num_pairs(), 0u);  // its 8 spheres touch, but never interact
+}
+
+TEST(DemDeterminism, BitIdenticalForAnyThreadCount) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Params p;
+    p.dt = 1e-6;
+    System s = concrete(p);
+    s.add_wall(Wall::box("bin", {0, 0, 0}, {0.06, 0.06, 0.2}, true));
+    const int t = s.add_template(Template::cube_block("c", 0.01, 2100, 2.5e-3, 2.5e-3));
+    RandomFill f;
+    f.template_index = t;
+    f.count = 120;
+    f.lo = {0, 0, 0};
+    f.hi = {0.06, 0.06, 0.2};
+    f.seed = 7;
+    random_fill(s, f);
+    s.advance(3000);
+    return s.position();
+  };
+  const auto a = run(1), b = run(2), c = run(2);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i], b[i]) << i;
+    EXPECT_EQ(b[i], c[i]) << i;
+  }
+}
+
+TEST(DemFill, RandomFillDoesNotOverlapAndIsSeeded) {
+  System s = concrete();
+  const int t = s.add_template(Template::cube_block("c", 0.01, 2100, 2.5e-3, 2.5e-3));
+  RandomFill f;
+  f.template_index = t;
+  f.count = 60;
+  f.lo = {-0.04, -0.04, 0};
+  f.hi = {0.04, 0.04, 0.15};
+  f.cylinder_radius = 0.04;
+  f.seed = 3;
+  random_fill(s, f);
+  const double rb = bounding_radius(s.templates()[t]);
+  for (std::size_t i = 0; i < s.num_clumps(); ++i) {
+    const Vec3 x = s.position()[i];
+    EXPECT_LE(std::hypot(x.x, x.y), 0.04 - rb + 1e-12);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_GE(norm(x - s.position()[j]), 2 * rb - 1e-12);
+  }
+  System s2 = concrete();
+  s2.add_template(Template::cube_block("c", 0.01, 2100, 2.5e-3, 2.5e-3));
+  random_fill(s2, f);
+  EXPECT_EQ(s.position()[17], s2.position()[17]);
+}
+
+TEST(DemFill, LatticeTagsLayers) {
+  System s = concrete();
+  LatticeFill f;
+  f.template_index = s.add_template(Template::cube_block("c", 0.01, 2100, 2.5e-3, 2.5e-3));
+  f.first_centre = {0.005, 0.005, 0.005};
+  f.spacing = {0.01, 0.01, 0.01};
+  f.count = {3, 2, 4};
+  lattice_fill(s, f);
+  ASSERT_EQ(s.num_clumps(), 24u);
+  EXPECT_EQ(s.tag()[23], 3);
+  EXPECT_NEAR(s.position()[23].z, 0.035, 1e-15);
+  EXPECT_NEAR(s.volume()[0], 1e-6, 1e-18);
+}
+
+TEST(DemEnergy, InelasticImpactDissipatesWhatIsLost) {
+  Params p;
+  p.gravity = {};
+  p.dt = 1e-7;
+  System s = concrete(p, {0.5, 0.0, 0.0});
+  s.add_wall(Wall::plane("wall", {}, {1, 0, 0}));
+  s.add_clump(s.add_template(Template::sphere("b", 2.5e-3, 2100)), {2.6e-3, 0, 0}, {}, {-1, 0, 0});
+  s.step();
+  const double k0 = s.energies().kinetic();
+  s.advance(2000);
+  const Energies e = s.energies();
+  EXPECT_NEAR(e.kinetic() / k0, 0.25, 0.01);  // e^2
+  EXPECT_NEAR(e.dissipated / k0, 0.75, 0.01);
+}
