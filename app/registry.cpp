@@ -2,12 +2,14 @@
 #include "registry.hpp"
 
 #include "coupled/verification.hpp"
+#include "uwblast/dem/verification.hpp"
 #include "uwblast/fluid/verification.hpp"
 
 namespace uwb::app {
 validation::Registry validation_registry() {
   validation::Registry r;
   fluid::register_validation(r);
+  dem::register_validation(r);
   scenario::register_coupling_validation(r);
   return r;
 }

@@ -15,7 +15,7 @@ add_test(NAME cli.run_bubble COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DCASE=${PROJ
 add_test(NAME docs.case_reference_in_sync COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
          -DDOC=${PROJECT_SOURCE_DIR}/docs/case-reference.md -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_in_sync.cmake)
 # The fast verification cases, one CTest per library prefix.
-foreach(prefix fluid coupling)
+foreach(prefix fluid coupling dem)
   add_test(NAME validate.${prefix} COMMAND ${UWB} validate --fast --only ${prefix})
 endforeach()
 find_program(CHROMIUM NAMES chromium chromium-browser REQUIRED)

@@ -8,3 +8,5 @@ target_sources(uwblast_scenario PRIVATE coupled/driver.cpp coupled/solver_setup.
 target_link_libraries(uwblast_scenario PUBLIC uwblast_dem uwblast_fluid uwblast_coupling)
 # kind = "fluid": the two-phase fluid solver alone (src/fluid).
 target_sources(uwblast_scenario PRIVATE fluid_case.cpp)
+# kind = "dem": DEM-only runs (src/dem).
+target_sources(uwblast_scenario PRIVATE dem_case.cpp)

@@ -2,3 +2,11 @@
 add_executable(uwblast_dem_tests test_dem.cpp test_dem_io.cpp)
 target_link_libraries(uwblast_dem_tests PRIVATE uwblast_dem GTest::gtest_main OpenMP::OpenMP_CXX)
 gtest_discover_tests(uwblast_dem_tests DISCOVERY_TIMEOUT 60)
+# The slow verification case (not in `validate --fast`): the 1331-block stack at rest.
+add_test(NAME validate.dem.stack_at_rest COMMAND ${UWB} validate --only dem.stack_at_rest)
+set_tests_properties(validate.dem.stack_at_rest PROPERTIES LABELS slow TIMEOUT 1800)
+# A short DEM run through the CLI: the throw of the stack, with its VTK series and summary.
+add_test(NAME cli.run_dem_throw COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
+         -DCASE=${PROJECT_SOURCE_DIR}/cases/dem_throw_short.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_dem_throw
+         "-DKEYS=sphere_steps_per_s;rebuilds;max_displacement_mm"
+         -P ${PROJECT_SOURCE_DIR}/tests/run_case.cmake)
