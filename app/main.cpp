@@ -9,9 +9,11 @@
 #include "registry.hpp"
 #include "uwblast/analysis/report.hpp"
 #include "uwblast/core/config.hpp"
+#include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
 #include "uwblast/core/output.hpp"
 #include "uwblast/scenario/kind.hpp"
+#include "uwblast/scenario/sweep.hpp"
 #include "uwblast/version.hpp"
 
 namespace fs = std::filesystem;
@@ -127,6 +129,20 @@ int main(int argc, char** argv) {
   val->add_flag("--fast", fast, "Only the fast cases (the CTest set)");
   val->add_flag("--list", list, "List the cases and exit");
 
+  scenario::SweepSpec sweep;
+  std::string vary;
+  auto* swp =
+      app.add_subcommand("sweep", "Run a case for each value of one key and tabulate the results");
+  swp->add_option("case", sweep.case_path, "Case file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  swp->add_option("--vary", vary, "key=v1,v2,... (e.g. blocks.friction=0.3,0.5,0.7)")->required();
+  swp->add_option("--metric", sweep.metrics, "summary.json key to tabulate (repeatable)")
+      ->required();
+  swp->add_option("--out", sweep.out_dir, "Output folder (default: <case>_sweep)");
+  swp->add_option("--set", sweep.sets, "Override a case key in every run");
+  swp->add_option("--threads", sweep.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+
   std::string report_dir;
   auto* rep =
       app.add_subcommand("report", "Write DIR/report.html (figures + measured vs simulated)");
@@ -144,8 +160,31 @@ int main(int argc, char** argv) {
     if (*check) return cmd_check(case_path, sets);
     if (*val) return cmd_validate(only, json, fast, list);
     if (*sch) return cmd_schema(kind);
+    if (*swp) {
+      const auto eq = vary.find('=');
+      if (eq == std::string::npos) throw Error("--vary needs key=v1,v2,...");
+      sweep.key = vary.substr(0, eq);
+      for (std::size_t a = eq + 1, b; a <= vary.size(); a = b + 1) {
+        b = vary.find(',', a);
+        if (b == std::string::npos) b = vary.size();
+        if (b > a) sweep.values.push_back(vary.substr(a, b - a));
+      }
+      if (sweep.out_dir.empty())
+        sweep.out_dir = fs::path(sweep.case_path).stem().string() + "_sweep";
+      omp_set_num_threads(sweep.threads);
+      try {
+        for (auto& r : scenario::run_sweep(sweep)) {
+          for (double v : r) std::printf("%-14.6g", v);
+          std::printf("\n");
+        }
+      } catch (const config::ConfigError& e) {
+        for (auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.format().c_str());
+        return 2;
+      }
+      return 0;
+    }
     if (*rep) {
-      auto p = analysis::write_report(report_dir, analysis::paper_rows_0_8g());
+      auto p = analysis::write_report(report_dir);
       std::printf("%s\n", p.c_str());
       return 0;
     }

@@ -81,3 +81,23 @@ TEST(Pile, MotionTrackerPeaksAndRest) {
   EXPECT_NEAR(m.t_peak_vz_top(), 0.025, 1e-12);
   EXPECT_NEAR(m.t_all_rest(), 0.05, 1e-12);
 }
+
+#include "uwblast/analysis/repose.hpp"
+
+TEST(Repose, ConeAngleRecoveredDespiteStrayBlocks) {
+  // Blocks stacked as a cone of 35 degrees (surface z = H - r tan 35), plus two stray blocks.
+  const double a = 0.01, H = 0.08, t = std::tan(35 * M_PI / 180);
+  std::vector<Vec3> c;
+  for (double x = -0.15; x <= 0.15; x += a)
+    for (double y = -0.15; y <= 0.15; y += a) {
+      const double top = H - std::hypot(x, y) * t;
+      for (double z = 0.5 * a; z + 0.5 * a <= top; z += a) c.push_back({x, y, z});
+    }
+  c.push_back({0.25, 0.0, 0.005});
+  c.push_back({0.0, -0.22, 0.005});
+  analysis::ReposeOptions o;
+  auto r = analysis::repose_angle(c, o);
+  EXPECT_EQ(r.sectors_used, 8);
+  EXPECT_NEAR(r.angle_deg, 35.0, 2.5);  // the block-quantised surface is a staircase
+  EXPECT_LT(r.spread_deg, 3.0);
+}

@@ -70,8 +70,8 @@ def block_views(snap, info, out_dir):
 def velocities(groups, info, out_dir):
     fig, ax = plt.subplots(figsize=(7.5, 4.2), dpi=110)
     t = groups["t_s"] * 1e3
-    ax.plot(t, groups["vx_front"], color="tab:blue", label="front blocks, v_x (uwblast)")
-    ax.plot(t, groups["vz_top"], color="tab:red", label="top blocks, v_z (uwblast)")
+    ax.plot(t, groups["vx_front_mps"], color="tab:blue", label="front blocks, v_x (uwblast)")
+    ax.plot(t, groups["vz_top_mps"], color="tab:red", label="top blocks, v_z (uwblast)")
     m = info.get("measured", {})
     if "front" in m:
         ax.plot([m["front"][1]], [m["front"][0]], "o", color="tab:blue", mfc="none", ms=9,

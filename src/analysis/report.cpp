@@ -41,11 +41,28 @@ std::string num(double v) {
 }
 }  // namespace
 
-fs::path write_report(const fs::path& dir, const std::vector<ReportRow>& rows) {
+nlohmann::json to_json(const std::vector<ReportRow>& rows) {
+  nlohmann::json a = nlohmann::json::array();
+  for (auto& r : rows)
+    a.push_back({{"label", r.label},
+                 {"key", r.summary_key},
+                 {"unit", r.unit},
+                 {"experiment", r.experiment},
+                 {"reference_sim", r.reference_sim}});
+  return a;
+}
+
+fs::path write_report(const fs::path& dir) {
   const fs::path sp = dir / "summary.json";
   if (!fs::exists(sp))
     throw Error(fmt::format("report: '{}' not found (run the case first)", sp.string()));
   nlohmann::json s = nlohmann::json::parse(slurp(sp));
+  std::vector<ReportRow> rows;
+  if (s.contains("comparison"))
+    for (auto& r : s["comparison"])
+      rows.push_back({r.value("label", std::string()), r.value("key", std::string()),
+                      r.value("unit", std::string()), r.value("experiment", NAN),
+                      r.value("reference_sim", NAN)});
   std::string h =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>uwblast report: " +
       esc(s.value("case", std::string("?"))) +
@@ -77,8 +94,9 @@ fs::path write_report(const fs::path& dir, const std::vector<ReportRow>& rows) {
   }
   h += "<h2>Summary</h2>\n<table><tr><th>key</th><th>value</th></tr>\n";
   for (auto& [k, v] : s.items())
-    h += fmt::format("<tr><td>{}</td><td>{}</td></tr>\n", esc(k),
-                     esc(v.is_string() ? v.get<std::string>() : v.dump()));
+    if (k != "comparison")
+      h += fmt::format("<tr><td>{}</td><td>{}</td></tr>\n", esc(k),
+                       esc(v.is_string() ? v.get<std::string>() : v.dump()));
   h += "</table>\n<h2>Figures</h2>\n";
   std::vector<fs::path> figs;
   if (fs::exists(dir / "figures"))

@@ -10,3 +10,8 @@ target_link_libraries(uwblast_scenario PUBLIC uwblast_dem uwblast_fluid uwblast_
 target_sources(uwblast_scenario PRIVATE fluid_case.cpp)
 # kind = "dem": DEM-only runs (src/dem).
 target_sources(uwblast_scenario PRIVATE dem_case.cpp)
+# kind = "repose": the angle-of-repose calibration (SPEC 4).
+target_sources(uwblast_scenario PRIVATE repose_case.cpp)
+# kind = "blast": the underwater bench blast (SPEC 1-3).
+target_sources(uwblast_scenario PRIVATE blast_case.cpp blast/schema.cpp blast/setup.cpp blast/output.cpp)
+target_sources(uwblast_scenario PRIVATE sweep.cpp)  # parameter sweeps (SPEC 5)

@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "uwblast/analysis/report.hpp"
 #include "uwblast/core/log.hpp"
 #include "uwblast/core/output.hpp"
 #include "uwblast/version.hpp"
@@ -62,6 +63,7 @@ nlohmann::json run_case(const LoadedCase& c, const RunContext& ctx) {
   if (!out.contains("wall_s")) out["wall_s"] = wall;
   out["warnings"] = log::warning_count();
   output::atomic_write(ctx.out_dir / "summary.json", out.dump(2) + "\n");
+  analysis::write_report(ctx.out_dir);  // report.html: figures and the summary, for a browser
   return out;
 }
 

@@ -8,6 +8,8 @@ const std::vector<Kind>& all_kinds() {
   static const std::vector<Kind> kinds = {
       bubble_kind(),
       dem_kind(),
+      repose_kind(),
+      blast_kind(),
       fluid_kind(),
   };
   return kinds;

@@ -2,6 +2,7 @@
 // One self-contained HTML page per run: the figures (embedded, so it opens from disk with no
 // server) and a table of measured against simulated values.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -13,9 +14,12 @@ struct ReportRow {
   double experiment = 0, reference_sim = 0;  // NaN when none
 };
 
-/// Writes DIR/report.html from DIR/summary.json, DIR/figures/*.png and the rows; returns its path.
-std::filesystem::path write_report(const std::filesystem::path& dir,
-                                   const std::vector<ReportRow>& rows);
+/// Writes DIR/report.html from DIR/summary.json (its optional "comparison" array of rows, as
+/// written by to_json) and DIR/figures/*.png; returns its path.
+std::filesystem::path write_report(const std::filesystem::path& dir);
+
+/// Rows as summary.json's "comparison" array: label, key, unit, experiment, reference_sim.
+nlohmann::json to_json(const std::vector<ReportRow>& rows);
 
 /// The reference study's measured block velocities (../shared/validation/paper.md, 0.8 g).
 std::vector<ReportRow> paper_rows_0_8g();

@@ -5,4 +5,6 @@ namespace uwb::scenario {
 Kind bubble_kind();  // spherical bubble ODE (Rayleigh–Plesset / Keller–Miksis)
 Kind dem_kind();     // DEM only: clumps, walls, fills (src/dem)
 Kind fluid_kind();   // the two-phase fluid solver alone (src/fluid)
+Kind repose_kind();  // angle-of-repose calibration test (SPEC 4)
+Kind blast_kind();   // the underwater bench blast (SPEC 1-3), coupled CFD-DEM
 }  // namespace uwb::scenario

@@ -1,0 +1,181 @@
+// The case-file schema of kind = "blast": geometry, charge, materials, solvers, coupling, run.
+// Every default is the study's value (SPEC 1) or a documented choice of ours.
+#include "uwblast/scenario/blast/setup.hpp"
+
+namespace uwb::scenario::blast {
+
+void add_blast_schema(config::Section& root) {
+  auto& g = root.sub(
+      "bench",
+      "Geometry of the laboratory model (SPEC 1); tank corner at the origin, x = throw direction.");
+  g.vec3("tank", "m")
+      .def(std::vector<double>{1.2, 0.6, 0.6})
+      .gt(0)
+      .doc("Tank inner size (x, y, z).");
+  g.real("water_level", "m").def(0.4).gt(0).doc("Water depth above the tank floor.");
+  g.real("front", "m").def(0.75).gt(0).doc("x of the bench's front face.");
+  g.real("length", "m").def(0.3).gt(0).doc("Bench length along x.");
+  g.real("width", "m").def(0.2).gt(0).doc("Bench width along y (centred in the tank).");
+  g.real("height", "m").def(0.15).gt(0).doc("Bench height.");
+  g.vec3("cavity", "m")
+      .def(std::vector<double>{0.11, 0.11, 0.11})
+      .gt(0)
+      .doc("Cavity at the front-top edge (x, y, z).");
+  g.real("burden", "m")
+      .def(0.055)
+      .gt(0)
+      .doc("Hole axis distance from the front face (minimum burden).");
+  g.real("stemming_length", "m").def(0.07).ge(0).doc("Stemming from the top of the bench down.");
+  g.boolean("stemming_solid").def(true).doc("Stemming as blocked fluid cells (the study's model).");
+  g.real("charge_radius", "m")
+      .def(0.015)
+      .gt(0)
+      .doc("Radius of the energy-equivalent charge region around the hole axis.");
+  g.boolean("cut_hole")
+      .def(false)
+      .doc(
+          "Remove the column of blocks on the hole axis (else they overlap the charge, as in the "
+          "study).");
+  g.real("block_size", "m").def(0.01).gt(0).doc("Block edge length.");
+  g.integer("blocks_per_edge")
+      .def(11LL)
+      .ge(1)
+      .le(40)
+      .doc("Blocks per cavity edge (11 x 11 x 11 = 1331).");
+
+  auto& c = root.sub("charge",
+                     "The charge as a high-pressure gas region (SPEC 2.3): E = eta m Q, p0 = "
+                     "(gamma - 1) E / V_gas.");
+  c.real("mass", "kg").def(0.8e-3).gt(0).doc("Charge mass.");
+  c.real("eta", "-")
+      .def(0.1)
+      .gt(0)
+      .le(1)
+      .doc(
+          "Fraction of m Q that goes into the gas bubble (the blast-load knob; calibrated on 0.8 "
+          "g).");
+  c.real("heat_of_explosion", "J/kg")
+      .def(3.0e6)
+      .gt(0)
+      .doc("Q of black powder (2.7-3.1 MJ/kg; Cooper, Explosives Engineering, 1996).");
+  c.real("gas_yield", "m^3/g")
+      .def(0.27e-3)
+      .gt(0)
+      .doc(
+          "Gas volume at STP per gram (0.27 L/g; Urbanski, Chemistry and Technology of Explosives, "
+          "vol. 3).");
+  c.real("gas_mass_fraction", "-")
+      .def(0.43)
+      .gt(0)
+      .le(1)
+      .doc("Gaseous part of the products by mass (about 43 %, the rest solid residue).");
+  c.real("gamma", "-").def(1.25).gt(1).doc("Heat-capacity ratio of the hot products.");
+
+  auto& b = root.sub("blocks", "Block material and model (SPEC 1 table).");
+  b.real("density", "kg/m^3").def(2100.0).gt(0).doc("Cement mortar.");
+  b.real("youngs_modulus", "Pa").def(2.12e10).gt(0).doc("Blocks and bench walls.");
+  b.real("poisson_ratio", "-").def(0.25).ge(0).lt(0.5).doc("Blocks and bench walls.");
+  b.real("restitution", "-").def(0.12).gt(0).le(1).doc("Block-block and block-bench.");
+  b.real("friction", "-")
+      .def(0.5)
+      .ge(0)
+      .doc("Static friction, block-block and block-bench (angle-of-repose calibration, SPEC 4).");
+  b.real("rolling_friction", "-")
+      .def(0.01)
+      .ge(0)
+      .doc("Rolling friction, block-block and block-bench.");
+  b.real("sphere_radius", "m").def(0.0025).gt(0).doc("Radius of the 8 spheres of a block.");
+  b.real("sphere_offset", "m")
+      .def(0.0025)
+      .ge(0)
+      .doc("Sphere centres at (+-o, +-o, +-o) from the block centre.");
+  auto& t = root.sub("tank_walls", "Acrylic tank walls (SPEC 1 table).");
+  t.real("youngs_modulus", "Pa").def(2.94e9).gt(0).doc("Acrylic.");
+  t.real("poisson_ratio", "-").def(0.25).ge(0).lt(0.5).doc("Acrylic.");
+  t.real("restitution", "-").def(0.12).gt(0).le(1).doc("Block-tank.");
+  t.real("friction", "-").def(0.2).ge(0).doc("Block-tank static friction.");
+  t.real("rolling_friction", "-").def(0.01).ge(0).doc("Block-tank rolling friction.");
+
+  auto& d = root.sub("dem", "Block dynamics.");
+  d.real("dt", "s").def(1e-6).gt(0).doc(
+      "DEM time step (the study's 1e-6 s, 23 % of the Rayleigh time).");
+  d.real("skin", "m").def(0.5e-3).gt(0).doc("Verlet skin of the neighbour lists.");
+  d.real("settle_time", "s")
+      .def(0.02)
+      .ge(0)
+      .doc("Settling of the stack under gravity and buoyancy before the shot (plaster on).");
+
+  auto& f = root.sub("fluid", "Water and gas on the tank grid.");
+  f.real("cell", "m").def(0.02).gt(0).doc("Coarse cell size (the study's 20 mm).");
+  f.real("fine_cell", "m")
+      .def(0.01)
+      .gt(0)
+      .doc("Cell size in the refined box around the charge (the study's 10 mm).");
+  f.vec3("fine_lo", "m")
+      .def(std::vector<double>{0.6, 0.205, 0.0})
+      .doc("Low corner of the refined box.");
+  f.vec3("fine_hi", "m")
+      .def(std::vector<double>{0.8, 0.395, 0.2})
+      .doc("High corner of the refined box.");
+  f.real("dt_max", "s")
+      .def(5e-5)
+      .gt(0)
+      .doc(
+          "Fluid step cap (the study's 5e-5 s; the solver also limits it by CFL and the bubble "
+          "dynamics).");
+  f.real("cfl", "-").def(0.4).gt(0).lt(0.5).doc("Convective Courant number.");
+  f.real("water_density", "kg/m^3").def(998.0).gt(0).doc("Water density.");
+  f.real("water_viscosity", "Pa s").def(1.0e-3).gt(0).doc("Water dynamic viscosity.");
+  f.real("gauge_pressure", "Pa")
+      .def(0.0)
+      .ge(0)
+      .doc("Added to the atmospheric pressure at the top (emulates deeper water).");
+
+  auto& k = root.sub("coupling", "Fluid-block forces (SPEC 2.4).");
+  k.string("preset")
+      .def(std::string("full"))
+      .one_of({"paper", "full"})
+      .doc("Force set: the study's Eqs. 1-5, or ours (see docs/theory.md).");
+  k.integer("interval").def(50LL).ge(1).doc("DEM steps per fluid step (the study's 50).");
+  k.real("eps_min", "-")
+      .def(0.4)
+      .gt(0)
+      .lt(1)
+      .doc("Lower clip of the fluid fraction: stands for the gaps of the neat stack (SPEC 2.4).");
+
+  auto& r = root.sub("run", "Run control and output.");
+  r.real("end_time", "s")
+      .def(0.7)
+      .gt(0)
+      .doc("Physical time after detonation (the run stops earlier when every block rests).");
+  r.real("rest_speed", "m/s").def(0.01).gt(0).doc("A block faster than this is moving.");
+  r.real("rest_hold", "s")
+      .def(0.02)
+      .ge(0)
+      .doc("Every block must stay at rest this long for the run to end.");
+  r.real("fluid_off_after", "s")
+      .def(0.2)
+      .gt(0)
+      .doc(
+          "After this time the bubble has vented; the blocks settle with DEM only (buoyancy "
+          "kept).");
+  r.reals("snapshot_times", "s")
+      .def(std::vector<double>{0.0, 0.005, 0.01, 0.02, 0.05})
+      .ge(0)
+      .doc("Times of the side/top view figures (the final state is always drawn).");
+  r.real("series_interval", "s").def(2e-4).gt(0).doc("Spacing of the rows of series/*.csv.");
+  r.real("vtk_interval", "s").def(5e-3).gt(0).doc("Spacing of the VTK frames.");
+  auto& gr = root.sub("groups", "The camera's block groups (SPEC 3, docs/user-guide.md).");
+  gr.real("front_half_width", "m")
+      .def(0.015)
+      .ge(0)
+      .doc("front: outermost front layer, |y - y_axis| <= this.");
+  gr.real("front_z_lo", "m").def(0.04).doc("front: block centres from this height ...");
+  gr.real("front_z_hi", "m").def(0.08).doc("... to this height (the charge height).");
+  gr.real("top_half_width", "m")
+      .def(0.015)
+      .ge(0)
+      .doc("top: top layer, |x - x_axis| and |y - y_axis| <= this.");
+}
+
+}  // namespace uwb::scenario::blast

@@ -1,0 +1,129 @@
+#include "uwblast/scenario/blast/setup.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace uwb::scenario::blast {
+
+BlastSetup BlastSetup::from(const config::Table& t) {
+  BlastSetup b;
+  b.table = &t;
+  const auto& g = t.sub("bench");
+  BenchGeometry& G = b.geom;
+  G.tank = g.vec3("tank");
+  G.water_level = g.real("water_level");
+  G.bench_front = g.real("front");
+  G.bench_length = g.real("length");
+  G.bench_width = g.real("width");
+  G.bench_height = g.real("height");
+  G.cavity = g.vec3("cavity");
+  G.burden = g.real("burden");
+  G.stemming_length = g.real("stemming_length");
+  G.charge_radius = g.real("charge_radius");
+  G.cut_hole = g.boolean("cut_hole");
+  G.block_size = g.real("block_size");
+  G.blocks_per_edge = int(g.integer("blocks_per_edge"));
+  if (G.blocks_per_edge * G.block_size > std::min({G.cavity.x, G.cavity.y, G.cavity.z}) + 1e-9)
+    throw Error(
+        fmt::format("{}: bench.blocks_per_edge x bench.block_size = {:g} m does not fit the cavity",
+                    g.where("blocks_per_edge"), G.blocks_per_edge * G.block_size));
+  const auto& c = t.sub("charge");
+  b.charge_mass = c.real("mass");
+  b.eta = c.real("eta");
+  b.explosive = {c.real("heat_of_explosion"), c.real("gas_yield"), c.real("gas_mass_fraction"),
+                 c.real("gamma")};
+  const auto& gr = t.sub("groups");
+  b.groups = {gr.real("front_half_width"), gr.real("front_z_lo"), gr.real("front_z_hi"),
+              gr.real("top_half_width")};
+  return b;
+}
+
+std::vector<Box> bench_solids(const BenchGeometry& g) {
+  const Box B = g.bench(), C = g.cavity_box();
+  std::vector<Box> r;
+  if (C.lo.x > B.lo.x) r.push_back({B.lo, {C.lo.x, B.hi.y, B.hi.z}});  // behind the cavity
+  if (C.lo.z > B.lo.z)
+    r.push_back({{C.lo.x, B.lo.y, B.lo.z}, {B.hi.x, B.hi.y, C.lo.z}});  // below it
+  if (C.lo.y > B.lo.y)
+    r.push_back({{C.lo.x, B.lo.y, C.lo.z}, {B.hi.x, C.lo.y, B.hi.z}});  // left side
+  if (C.hi.y < B.hi.y)
+    r.push_back({{C.lo.x, C.hi.y, C.lo.z}, {B.hi.x, B.hi.y, B.hi.z}});  // right side
+  return r;
+}
+
+void build_dem(dem::System& s, const BlastSetup& b, double release_time) {
+  const auto& t = *b.table;
+  const auto& bl = t.sub("blocks");
+  const auto& tw = t.sub("tank_walls");
+  const int m_block =
+      s.add_material({"block", bl.real("youngs_modulus"), bl.real("poisson_ratio")});
+  const int m_bench =
+      s.add_material({"bench", bl.real("youngs_modulus"), bl.real("poisson_ratio")});
+  const int m_tank =
+      s.add_material({"acrylic", tw.real("youngs_modulus"), tw.real("poisson_ratio")});
+  const dem::Interaction ib{bl.real("restitution"), bl.real("friction"),
+                            bl.real("rolling_friction")};
+  const dem::Interaction it{tw.real("restitution"), tw.real("friction"),
+                            tw.real("rolling_friction")};
+  s.set_interaction(m_block, m_block, ib);
+  s.set_interaction(m_block, m_bench, ib);
+  s.set_interaction(m_block, m_tank, it);
+  const BenchGeometry& g = b.geom;
+  const int tmpl = s.add_template(
+      dem::Template::cube_block("block", g.block_size, bl.real("density"), bl.real("sphere_radius"),
+                                bl.real("sphere_offset"), m_block));
+  s.add_wall(dem::Wall::box("tank", {0, 0, 0}, g.tank, true, m_tank));
+  for (auto& box : bench_solids(g))
+    s.add_wall(dem::Wall::box("bench", box.lo, box.hi, false, m_bench));
+  const Box C = g.cavity_box();
+  auto front = dem::Wall::plane("plaster_front", {C.hi.x, 0, 0}, {-1, 0, 0}, m_bench);
+  auto top = dem::Wall::plane("plaster_top", {0, 0, C.hi.z}, {0, 0, -1}, m_bench);
+  front.t_off = top.t_off = release_time;
+  s.add_wall(front);
+  s.add_wall(top);
+  if (g.cut_hole) {
+    const Box st = g.stemming();
+    s.add_wall(dem::Wall::box("stemming", st.lo, st.hi, false, m_bench));
+  }
+  for (const Vec3& p : g.block_centres()) s.add_clump(tmpl, p, {}, {}, {}, layer_of(g, p));
+}
+
+fluid::Grid build_grid(const BlastSetup& b) {
+  const auto& f = b.table->sub("fluid");
+  const Vec3 lo = f.vec3("fine_lo"), hi = f.vec3("fine_hi");
+  std::array<std::vector<double>, 3> n;
+  for (int a = 0; a < 3; ++a)
+    n[a] =
+        fluid::graded_nodes(0.0, b.geom.tank[a], f.real("cell"), lo[a], hi[a], f.real("fine_cell"));
+  return fluid::Grid(n[0], n[1], n[2]);
+}
+
+fluid::FluidParams fluid_params(const BlastSetup& b) {
+  const auto& f = b.table->sub("fluid");
+  fluid::FluidParams p;
+  p.rho_water = f.real("water_density");
+  p.mu_water = f.real("water_viscosity");
+  p.gauge_pressure = f.real("gauge_pressure");
+  p.water_level = b.geom.water_level;
+  p.cfl = f.real("cfl");
+  p.dt_max = f.real("dt_max");
+  p.eps_min = b.table->real("coupling.eps_min");
+  for (auto& box : bench_solids(b.geom)) p.obstacles.push_back({box.lo, box.hi});
+  if (b.table->boolean("bench.stemming_solid") && b.geom.stemming_length > 0) {
+    const Box st = b.geom.stemming();
+    p.obstacles.push_back({st.lo, st.hi});
+  }
+  return p;
+}
+
+std::vector<std::size_t> charge_cells(const BenchGeometry& g, const fluid::Grid& grid) {
+  std::vector<std::size_t> r;
+  for (int k = 0; k < grid.nz(); ++k)
+    for (int j = 0; j < grid.ny(); ++j)
+      for (int i = 0; i < grid.nx(); ++i)
+        if (g.in_charge_region(grid.center(i, j, k))) r.push_back(grid.index(i, j, k));
+  return r;
+}
+
+}  // namespace uwb::scenario::blast

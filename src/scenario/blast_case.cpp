@@ -1,0 +1,158 @@
+// kind = "blast": the underwater bench blast of the reference study, end to end (SPEC 1-3).
+// Settle the stack (plaster on), place the charge gas, run the coupled CFD-DEM until every
+// block rests or end_time, then write summary.json, series, VTK, figures and the HTML report.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+
+#include "coupled/driver.hpp"
+#include "uwblast/analysis/pile.hpp"
+#include "uwblast/analysis/plot.hpp"
+#include "uwblast/analysis/report.hpp"
+#include "uwblast/core/log.hpp"
+#include "uwblast/core/output.hpp"
+#include "uwblast/core/progress.hpp"
+#include "uwblast/scenario/blast/output.hpp"
+#include "uwblast/scenario/blast/setup.hpp"
+#include "uwblast/scenario/kinds.hpp"
+
+namespace uwb::scenario {
+namespace {
+
+using namespace blast;
+
+// Buoyancy of the blocks in still water while the stack settles (before the fluid exists).
+void set_buoyancy(dem::System& s, double rho_water, const Vec3& g, double water_level) {
+  const auto vol = s.volume();
+  for (std::size_t c = 0; c < s.num_clumps(); ++c)
+    s.external_force()[c] = s.position()[c].z < water_level ? -rho_water * vol[c] * g : Vec3{};
+}
+
+// The shot's DEM system: the same walls and blocks as the settled one, plaster gone (t_off = 0).
+std::unique_ptr<dem::System> settled_system(const BlastSetup& b, const dem::Params& par,
+                                            double rho_w) {
+  dem::System settle(par);
+  build_dem(settle, b, 1e300);
+  set_buoyancy(settle, rho_w, par.gravity, b.geom.water_level);
+  const double t_settle = b.table->real("dem.settle_time");
+  Progress prog("settle", t_settle);
+  const long long n = std::llround(t_settle / settle.dt());
+  for (long long done = 0; done < n;) {
+    const long long k = std::min(n - done, 1000LL);
+    settle.advance(k);
+    done += k;
+    prog.update(settle.time(), settle.steps());
+  }
+  auto shot = std::make_unique<dem::System>(par);
+  build_dem(*shot, b, 0.0);  // plaster released at t = 0
+  for (std::size_t c = 0; c < settle.num_clumps(); ++c)
+    shot->set_position(int(c), settle.position()[c], settle.orientation()[c]);
+  return shot;
+}
+
+nlohmann::json run(const config::Table& c, const RunContext& ctx) {
+  const BlastSetup b = BlastSetup::from(c);
+  const auto& run = c.sub("run");
+  dem::Params par;
+  par.dt = c.real("dem.dt");
+  par.skin = c.real("dem.skin");
+  par.bounds_lo = {-1e-3, -1e-3, -1e-3};
+  par.bounds_hi = b.geom.tank + Vec3{1e-3, 1e-3, 0.5};  // the open top: blocks may fly up
+  fluid::FluidParams fp = fluid_params(b);
+  auto dem = settled_system(b, par, fp.rho_water);
+  const std::vector<Vec3> initial = dem->position();
+  std::vector<int> layer = dem->tag();
+
+  // Charge: the pore volume of the region from the blocks' fluid fraction (SPEC 2.3).
+  fluid::Grid grid = build_grid(b);
+  CoupledOptions opt;
+  opt.coupling = coupling::options_for(c.str("coupling.preset"));
+  opt.coupling.kernel.eps_min = c.real("coupling.eps_min");
+  opt.dem_steps_per_fluid_step = int(c.integer("coupling.interval"));
+  const auto cells = charge_cells(b.geom, grid);
+  if (cells.empty())
+    throw Error(
+        "blast: the charge region holds no fluid cell centre; refine the grid or enlarge "
+        "bench.charge_radius");
+  double v_region = 0, v_pore = 0;
+  {
+    std::vector<std::uint8_t> solid(grid.cells(), 0);
+    coupling::Coupler probe(grid, solid, opt.coupling);
+    const auto vol = dem->volume();
+    const auto dia = dem->equivalent_diameter();
+    probe.update_fraction(
+        {dem->position(), dem->velocity(), dem->angular_velocity(), vol, dia, dem->mass()}, 0.0);
+    for (auto cell : cells) {
+      const int i = int(cell % grid.nx()), j = int(cell / grid.nx() % grid.ny()),
+                k = int(cell / (grid.nx() * grid.ny()));
+      v_region += grid.volume(i, j, k);
+      v_pore += grid.volume(i, j, k) * probe.eps()[cell];
+    }
+  }
+  const ChargeState q =
+      charge_state(b.explosive, b.charge_mass, b.eta, v_region, v_pore / v_region);
+  fp.charge = {b.explosive.gamma, q.gas_constant};
+  fluid::GasRegion region;
+  region.shape = fluid::GasRegion::Shape::Cylinder;
+  const Box cb = b.geom.charge_region_bounds();
+  region.center = cb.center();
+  region.radius = b.geom.charge_radius;
+  region.height = cb.hi.z - cb.lo.z;
+  region.pressure = q.pressure;
+  region.temperature = q.temperature;
+  fp.gas_regions.push_back(region);
+  log::info(
+      "blast: charge {:.2f} g, eta {:.3f}: E = {:.0f} J in {:.3g} cm^3 of pores ({} cells): p0 = "
+      "{:.3g} MPa, T0 = {:.0f} K",
+      b.charge_mass * 1e3, b.eta, q.energy, v_pore * 1e6, cells.size(), q.pressure * 1e-6,
+      q.temperature);
+  fluid::Solver fluid(grid, fp);
+  CoupledDriver drv(*dem, fluid, opt);
+
+  BlastRecorder rec(ctx.out_dir, b, initial, layer, run.real("series_interval"),
+                    run.real("vtk_interval"), run.reals("snapshot_times"));
+  const double t_end = run.real("end_time"), hold = run.real("rest_hold");
+  const double v_rest = run.real("rest_speed");
+  Progress prog("blast", t_end);
+  double rest_since = -1;
+  rec.sample(drv, *dem, fluid, true);
+  while (fluid.time() < t_end - 0.5 * dem->dt()) {
+    drv.step();
+    rec.sample(drv, *dem, fluid, false);
+    prog.update(fluid.time(), drv.fluid_steps());
+    int moving = 0;
+    for (auto& v : dem->velocity()) moving += norm(v) > v_rest;
+    if (moving == 0 && fluid.time() > 0.01) {
+      if (rest_since < 0) rest_since = fluid.time();
+      if (fluid.time() - rest_since >= hold) break;
+    } else {
+      rest_since = -1;
+    }
+  }
+  prog.finish(fluid.time(), drv.fluid_steps());
+  nlohmann::json s = rec.finish(drv, *dem, fluid);
+  if (std::fabs(b.charge_mass - 0.8e-3) < 1e-9)
+    s["comparison"] = analysis::to_json(analysis::paper_rows_0_8g());
+  s["charge_energy_J"] = q.energy;
+  s["charge_pressure_Pa"] = q.pressure;
+  s["charge_temperature_K"] = q.temperature;
+  s["charge_pore_volume_m3"] = v_pore;
+  s["charge_mass_g"] = b.charge_mass * 1e3;
+  s["eta"] = b.eta;
+  s["cells"] = grid.cells();
+  s["end_time_s"] = fluid.time();
+  s["coupling_s_per_fluid_step"] = drv.timings().coupling_s / std::max(1LL, drv.fluid_steps());
+  s["fluid_s_per_step"] = drv.timings().fluid_s / std::max(1LL, drv.fluid_steps());
+  s["dem_s_per_fluid_step"] = drv.timings().dem_s / std::max(1LL, drv.fluid_steps());
+  return s;
+}
+
+}  // namespace
+
+Kind blast_kind() {
+  return {"blast", "The underwater bench blast of the reference study (coupled CFD-DEM)",
+          add_blast_schema, run};
+}
+
+}  // namespace uwb::scenario

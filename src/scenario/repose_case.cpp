@@ -1,0 +1,188 @@
+// kind = "repose": the angle-of-repose test that calibrates block friction (SPEC 4). A hollow
+// cylinder on a plate is filled at random with blocks, settled, lifted at constant speed; the
+// blocks flow out into a heap whose angle is measured (analysis/repose.hpp).
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "uwblast/analysis/plot.hpp"
+#include "uwblast/analysis/repose.hpp"
+#include "uwblast/core/log.hpp"
+#include "uwblast/core/output.hpp"
+#include "uwblast/core/progress.hpp"
+#include "uwblast/dem/fill.hpp"
+#include "uwblast/dem/recorder.hpp"
+#include "uwblast/scenario/kinds.hpp"
+
+namespace uwb::scenario {
+namespace {
+
+void schema(config::Section& root) {
+  auto& r = root.sub("repose", "The test rig: a hollow cylinder on a plate (SPEC 4).");
+  r.real("cylinder_diameter", "m").def(0.08).gt(0).doc("Inner diameter of the cylinder.");
+  r.real("cylinder_length", "m")
+      .def(0.8)
+      .gt(0)
+      .doc("Length of the cylinder (must hold the loose random fill).");
+  r.real("fill_height", "m").def(0.15).gt(0).doc("Target height of the settled fill.");
+  r.real("packing_fraction", "-")
+      .def(0.55)
+      .gt(0)
+      .lt(1)
+      .doc("Solid fraction assumed to turn fill_height into a block count.");
+  r.integer("blocks").def(0LL).ge(0).doc(
+      "Number of blocks; 0 = from fill_height and packing_fraction.");
+  r.real("lift_speed", "m/s").def(0.05).gt(0).doc("Speed of the cylinder's vertical lift.");
+  r.real("lift_height", "m").def(0.2).gt(0).doc("How far the cylinder is lifted.");
+  r.real("settle_time", "s").def(1.0).gt(0).doc("Longest settling of the fill before the lift.");
+  r.real("rest_time", "s").def(1.0).gt(0).doc("Longest settling of the heap after the lift.");
+  r.real("rest_energy", "J")
+      .def(1e-7)
+      .gt(0)
+      .doc("Mean kinetic energy per block below which blocks are at rest.");
+  r.integer("seed").def(1LL).ge(0).doc("Seed of the random fill.");
+  r.integer("sectors").def(8LL).ge(1).doc("Angular sectors of the angle measurement.");
+  r.real("flank_lo", "-")
+      .def(0.2)
+      .ge(0)
+      .lt(1)
+      .doc("Flank fit: lowest surface height as a fraction of the peak height.");
+  r.real("flank_hi", "-")
+      .def(0.8)
+      .gt(0)
+      .le(1)
+      .doc("Flank fit: highest surface height as a fraction of the peak height.");
+
+  auto& b = root.sub(
+      "blocks",
+      "Blocks; the plate and the cylinder use the same material (SPEC 4: as the bench walls).");
+  b.real("edge", "m").def(0.01).gt(0).doc("Cube edge.");
+  b.real("density", "kg/m^3").def(2100.0).gt(0).doc("Cement mortar.");
+  b.real("youngs_modulus", "Pa").def(2.12e10).gt(0).doc("Young's modulus.");
+  b.real("poisson_ratio", "-").def(0.25).ge(0).lt(0.5).doc("Poisson ratio.");
+  b.real("restitution", "-")
+      .def(0.12)
+      .gt(0)
+      .le(1)
+      .doc("Restitution (block-block, block-plate, block-cylinder).");
+  b.real("friction", "-").def(0.5).ge(0).doc("Static friction (the calibrated value, SPEC 4).");
+  b.real("rolling_friction", "-").def(0.01).ge(0).doc("Rolling friction.");
+  b.real("sphere_radius", "m").def(0.0025).gt(0).doc("Radius of the 8 spheres.");
+  b.real("sphere_offset", "m").def(0.0025).ge(0).doc("Sphere centres at (+-o, +-o, +-o).");
+
+  auto& d = root.sub("dem", "Time stepping and output.");
+  d.real("dt", "s").def(0.0).ge(0).doc("Time step; 0 = rayleigh_fraction x the Rayleigh time.");
+  d.real("rayleigh_fraction", "-")
+      .def(0.2)
+      .gt(0)
+      .le(1)
+      .doc("Step as a fraction of the Rayleigh time when dt = 0.");
+  d.real("vtk_interval", "s").def(0.1).ge(0).doc("Spacing of the VTK frames (0 = none).");
+}
+
+nlohmann::json run(const config::Table& c, const RunContext& ctx) {
+  const auto& r = c.sub("repose");
+  const auto& b = c.sub("blocks");
+  dem::Params par;
+  par.dt = c.real("dem.dt");
+  par.rayleigh_fraction = c.real("dem.rayleigh_fraction");
+  const double R = 0.5 * r.real("cylinder_diameter"), L = r.real("cylinder_length");
+  par.bounds_lo = {-1, -1, -0.05};
+  par.bounds_hi = {1, 1, L + 0.5};
+  dem::System sys(par);
+  const int m = sys.add_material({"block", b.real("youngs_modulus"), b.real("poisson_ratio")});
+  sys.set_interaction(m, m,
+                      {b.real("restitution"), b.real("friction"), b.real("rolling_friction")});
+  const double a = b.real("edge");
+  const int tmpl = sys.add_template(dem::Template::cube_block(
+      "block", a, b.real("density"), b.real("sphere_radius"), b.real("sphere_offset"), m));
+  sys.add_wall(dem::Wall::plane("plate", {0, 0, 0}, {0, 0, 1}, m));
+  const int cyl = sys.add_wall(dem::Wall::cylinder("cylinder", {0, 0, 0}, {0, 0, 1}, R, L, m));
+
+  int n = int(r.integer("blocks"));
+  if (n == 0)
+    n = int(std::lround(r.real("packing_fraction") * M_PI * R * R * r.real("fill_height") /
+                        (a * a * a)));
+  dem::RandomFill f;
+  f.template_index = tmpl;
+  f.count = n;
+  f.cylinder_radius = R - dem::bounding_radius(sys.templates()[tmpl]);
+  f.lo = {0, 0, a};
+  f.hi = {0, 0, L - a};
+  f.seed = static_cast<std::uint64_t>(r.integer("seed"));
+  dem::random_fill(sys, f);
+  log::info("repose: {} blocks in a {:.0f} mm cylinder, dt = {:.3g} s", n, 2 * R * 1e3, sys.dt());
+
+  dem::Recorder rec(ctx.out_dir, c.real("dem.vtk_interval"), 0.01);
+  const double ke_rest = r.real("rest_energy");
+  // Settle the fill (checking the kinetic energy every 1000 steps).
+  rec.sample(sys);
+  const double t_settle = dem::settle(sys, r.real("settle_time"), ke_rest);
+  double fill_top = 0;
+  for (auto& p : sys.position()) fill_top = std::max(fill_top, p.z + 0.5 * a);
+  // Lift: the cylinder moves up from its current place (a wall moves as point + v t).
+  const double v = r.real("lift_speed"), t0 = sys.time();
+  sys.wall(cyl).velocity = {0, 0, v};
+  sys.wall(cyl).point = {0, 0, -v * t0};
+  const double t_lift_end = t0 + r.real("lift_height") / v;
+  const double t_end = t_lift_end + r.real("rest_time");
+  Progress prog("repose", t_end);
+  const long long chunk = std::max(1LL, static_cast<long long>(std::lround(1e-3 / sys.dt())));
+  while (sys.time() < t_end) {
+    sys.advance(chunk);
+    rec.sample(sys);
+    prog.update(sys.time(), sys.steps());
+    if (sys.time() > t_lift_end) {
+      const auto e = sys.energies();
+      if (e.kinetic() / double(n) < ke_rest) break;
+    }
+  }
+  prog.finish(sys.time(), sys.steps());
+  rec.write_vtk(sys);
+  rec.flush();
+
+  analysis::ReposeOptions o;
+  o.sectors = int(r.integer("sectors"));
+  o.bin_width = a;
+  o.top_offset = 0.5 * a;
+  o.lo_frac = r.real("flank_lo");
+  o.hi_frac = r.real("flank_hi");
+  auto res = analysis::repose_angle(sys.position(), o);
+
+  // The heap (CSV) and its pictures.
+  output::CsvSeries heap(ctx.out_dir / "heap.csv", {"x", "y", "z"});
+  for (auto& p : sys.position()) heap.add({p.x, p.y, p.z});
+  heap.flush();
+  output::CsvSeries surf(ctx.out_dir / "heap_surface.csv", {"sector", "r", "height"});
+  for (int s = 0; s < int(res.surface.size()); ++s)
+    for (int k = 0; k < int(res.surface[s].size()); ++k)
+      if (res.surface[s][k] > 0) surf.add({double(s), (k + 0.5) * a, res.surface[s][k]});
+  surf.flush();
+  analysis::run_plot_script("repose_figures.py",
+                            {ctx.out_dir.string(), fmt::format("{:.3f}", res.angle_deg),
+                             fmt::format("{:.3f}", res.spread_deg)});
+
+  nlohmann::json s;
+  s["repose_angle_deg"] = res.angle_deg;
+  s["repose_angle_spread_deg"] = res.spread_deg;
+  s["repose_sector_angles_deg"] = res.sector_angle_deg;
+  s["repose_sectors_used"] = res.sectors_used;
+  s["heap_height_mm"] = res.peak_height * 1e3;
+  s["blocks_total"] = n;
+  s["fill_height_mm"] = fill_top * 1e3;
+  s["settle_time_s"] = t_settle;
+  s["dem_steps"] = sys.steps();
+  s["dem_dt_s"] = sys.dt();
+  s["friction"] = b.real("friction");
+  s["rolling_friction"] = b.real("rolling_friction");
+  s["simulated_time_s"] = sys.time();
+  return s;
+}
+
+}  // namespace
+
+Kind repose_kind() {
+  return {"repose", "Angle-of-repose test for the block friction (SPEC 4)", schema, run};
+}
+
+}  // namespace uwb::scenario

@@ -1,0 +1,25 @@
+#pragma once
+// Parameter sweeps (SPEC 5): one case run for each value of one key, the chosen summary values
+// tabulated (DIR/sweep.csv) and plotted against it (DIR/figures/sweep_<metric>.png).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "uwblast/scenario/kind.hpp"
+
+namespace uwb::scenario {
+
+struct SweepSpec {
+  std::string case_path;
+  std::vector<std::string> sets;  // --set overrides common to every run
+  std::string key;                // dotted case key that varies
+  std::vector<std::string> values;
+  std::vector<std::string> metrics;  // summary.json keys to tabulate
+  std::filesystem::path out_dir;
+  int threads = 1;
+};
+
+/// Runs the sweep; every run goes to out_dir/run_<i>/. Returns the table rows (value, metrics).
+std::vector<std::vector<double>> run_sweep(const SweepSpec& s);
+
+}  // namespace uwb::scenario
