@@ -1,13 +1,34 @@
 // Momentum predictor on the MAC faces (form A of the volume-averaged equations):
 //   u* = [u^n + dt (-(u.grad)u + nu lap u + g + S/(eps rho))] / (1 + dt K/(eps rho))
-// with first-order upwind advection, explicit viscosity (mixture mu / rho at the face) and the
-// particle drag coefficient K implicit. beta = dt / (rho (1 + dt K/(eps rho))) is the face's
-// pressure-correction coefficient, u^{n+1} = u* - beta grad p.
+// with second-order upwind (minmod-limited MUSCL) advection, explicit viscosity (mixture mu / rho
+// at the face) and the particle drag coefficient K implicit. beta = dt / (rho (1 + dt K/(eps rho)))
+// is the face's pressure-correction coefficient, u^{n+1} = u* - beta grad p.
 #include <algorithm>
 
 #include "uwblast/fluid/solver.hpp"
 
 namespace uwb::fluid {
+
+namespace {
+inline double minmod(double a, double b) {
+  return a * b <= 0 ? 0.0 : (a > 0 ? std::min(a, b) : std::max(a, b));
+}
+
+// Advective derivative du/dx at a node with speed a, second-order upwind with minmod-limited
+// MUSCL states (first order at extrema): values at offsets -2..+2 (zero gradient where a
+// neighbour is missing), hm / hp the spacings to the first neighbours.
+inline double muscl_derivative(double a, double umm, double um, double u0, double up, double upp,
+                               double hm, double hp) {
+  const double sm = (u0 - um) / hm, sp = (up - u0) / hp;
+  const double phi0 = minmod(sm, sp);
+  if (a > 0) {
+    const double phim = minmod((um - umm) / hm, sm);
+    return ((u0 + 0.5 * hp * phi0) - (um + 0.5 * hm * phim)) / hm;
+  }
+  const double phip = minmod(sp, (upp - up) / hp);
+  return ((up - 0.5 * hp * phip) - (u0 - 0.5 * hm * phi0)) / hp;
+}
+}  // namespace
 
 void Solver::predict_momentum(double dt) {
   const std::size_t cst[3] = {1, std::size_t(nx_), std::size_t(nx_) * ny_};
@@ -48,7 +69,11 @@ void Solver::predict_momentum(double dt) {
                          hp = has_p ? h_[d][id] : h_[d][id - 1];
             const double am = has_m && open_[d][f - fst[d]] ? um : u0;
             const double ap = has_p && open_[d][f + fst[d]] ? up : u0;
-            adv += u0 > 0 ? u0 * (u0 - am) / hm : u0 * (ap - u0) / hp;
+            const double amm =
+                id >= 2 && am != u0 && open_[d][f - 2 * fst[d]] ? u[f - 2 * fst[d]] : am;
+            const double app =
+                id + 2 <= n_d && ap != u0 && open_[d][f + 2 * fst[d]] ? u[f + 2 * fst[d]] : ap;
+            adv += u0 * muscl_derivative(u0, amm, am, u0, ap, app, hm, hp);
             lap += ((up - u0) / hp - (u0 - um) / hm) / (0.5 * (hm + hp));
           }
           // Across the other axes e: the transverse velocity averaged from the e-faces of the
@@ -84,7 +109,11 @@ void Solver::predict_momentum(double dt) {
               up = par_.boundary[2 * e + 1] == Boundary::Wall ? -u0 : u0, dp = h_[e][n_e - 1],
               ap = u0;
             }
-            adv += v > 0 ? v * (u0 - am) / dm : v * (ap - u0) / dp;
+            const double amm =
+                je >= 2 && am != u0 && open_[d][f - 2 * fst[e]] ? u[f - 2 * fst[e]] : am;
+            const double app =
+                je + 2 <= n_e - 1 && ap != u0 && open_[d][f + 2 * fst[e]] ? u[f + 2 * fst[e]] : ap;
+            adv += v * muscl_derivative(v, amm, am, u0, ap, app, dm, dp);
             lap += ((up - u0) / dp - (u0 - um) / dm) / (0.5 * (dm + dp));
           }
           const double er = eps_f * rho_f;

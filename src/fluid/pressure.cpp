@@ -36,13 +36,13 @@ struct PressureSolver::Impl {
   int setup_interval = 10, since_setup = 0, last_iter = 0, iter_after_setup = 0;
 };
 
-PressureSolver::PressureSolver(int nx, int ny, int nz, double rel_tol, int max_iter, int relax)
+PressureSolver::PressureSolver(int nx, int ny, int nz, double rel_tol, int max_iter, int relax,
+                               int setup_interval)
     : impl_(new Impl) {
   ensure_mpi();
   auto& m = *impl_;
   m.tol = rel_tol, m.max_iter = max_iter, m.relax = relax;
-  if (const char* e = std::getenv("UWB_PFMG_SETUP_INTERVAL"))
-    m.setup_interval = std::max(1, std::atoi(e));
+  m.setup_interval = std::max(1, setup_interval);
   m.hi[0] = nx - 1, m.hi[1] = ny - 1, m.hi[2] = nz - 1;
   HYPRE_StructGridCreate(MPI_COMM_WORLD, 3, &m.grid);
   HYPRE_StructGridSetExtents(m.grid, m.lo, m.hi);

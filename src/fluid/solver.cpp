@@ -66,8 +66,9 @@ Solver::Solver(Grid grid, FluidParams params) : grid_(std::move(grid)), par_(std
   }
   if (!(par_.rho_water > 0) || !(par_.air.gamma > 1) || !(par_.charge.gamma > 1))
     throw Error("fluid: water density must be > 0 and gas gamma > 1");
-  psolve_ = std::make_unique<PressureSolver>(nx_, ny_, nz_, par_.pressure_tol,
-                                             par_.pressure_max_iter, par_.pfmg_relax);
+  psolve_ =
+      std::make_unique<PressureSolver>(nx_, ny_, nz_, par_.pressure_tol, par_.pressure_max_iter,
+                                       par_.pfmg_relax, par_.pfmg_setup_interval);
   initialise();
 }
 
@@ -208,7 +209,8 @@ double Solver::choose_dt(double dt_cap) const {
         }
   }
   if (rate > 0) dt = std::min(dt, par_.cfl / rate);
-  if (dt_prev_ == 0) dt = std::min(dt, 0.1 * par_.dt_max);  // first step: let the limits engage
+  // A charge starts far from equilibrium: take a small first step and let the limits engage.
+  if (dt_prev_ == 0 && !par_.gas_regions.empty()) dt = std::min(dt, 0.1 * par_.dt_max);
   if (dt_prev_ > 0) {
     dt = std::min(dt, 1.5 * dt_prev_);
     if (last_gas_change_ > par_.max_gas_pressure_change)

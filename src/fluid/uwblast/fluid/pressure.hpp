@@ -14,7 +14,10 @@ class PressureSolver {
  public:
   /// Stencil entries per cell, in this order: centre, -x, +x, -y, +y, -z, +z.
   static constexpr int kStencil = 7;
-  PressureSolver(int nx, int ny, int nz, double rel_tol, int max_iter, int relax_type);
+  /// setup_interval: rebuild the PFMG hierarchy every this many solves (and when the
+  /// iteration count has grown by half since the last rebuild).
+  PressureSolver(int nx, int ny, int nz, double rel_tol, int max_iter, int relax_type,
+                 int setup_interval);
   ~PressureSolver();
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;

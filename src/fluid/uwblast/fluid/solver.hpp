@@ -79,8 +79,9 @@ struct FluidParams {
   double thinc_beta = 3.5;     // interface sharpness of the THINC reconstruction
   double pressure_tol = 1e-9;  // relative residual of the pressure solve
   int pressure_max_iter = 200;
-  int pfmg_relax = 2;     // hypre PFMG relaxation: 1 weighted Jacobi, 2 red/black Gauss–Seidel
-  double eps_min = 0.05;  // lower clip of the fluid fraction
+  int pfmg_relax = 2;  // hypre PFMG relaxation: 1 weighted Jacobi, 2 red/black Gauss–Seidel
+  int pfmg_setup_interval = 10;  // solves between rebuilds of the PFMG hierarchy
+  double eps_min = 0.05;         // lower clip of the fluid fraction
 };
 
 /// Diagnostics of the last step.
