@@ -69,6 +69,8 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   CoupledOptions opt;
   opt.coupling = coupling::options_for(c.str("coupling.preset"));
   opt.coupling.kernel.eps_min = c.real("coupling.eps_min");
+  opt.coupling.forces.added_mass =
+      opt.coupling.forces.added_mass && c.boolean("coupling.added_mass");
   opt.dem_steps_per_fluid_step = int(c.integer("coupling.interval"));
   const auto cells = charge_cells(b.geom, grid);
   if (cells.empty())
@@ -117,18 +119,24 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   Progress prog("blast", t_end);
   double rest_since = -1;
   rec.sample(drv, *dem, fluid, true);
-  while (fluid.time() < t_end - 0.5 * dem->dt()) {
-    drv.step();
-    rec.sample(drv, *dem, fluid, false);
-    prog.update(fluid.time(), drv.fluid_steps());
-    int moving = 0;
-    for (auto& v : dem->velocity()) moving += norm(v) > v_rest;
-    if (moving == 0 && fluid.time() > 0.01) {
-      if (rest_since < 0) rest_since = fluid.time();
-      if (fluid.time() - rest_since >= hold) break;
-    } else {
-      rest_since = -1;
+  try {
+    while (fluid.time() < t_end - 0.5 * dem->dt()) {
+      drv.step();
+      rec.sample(drv, *dem, fluid, false);
+      prog.update(fluid.time(), drv.fluid_steps());
+      int moving = 0;
+      for (auto& v : dem->velocity()) moving += norm(v) > v_rest;
+      if (moving == 0 && fluid.time() > 0.01) {
+        if (rest_since < 0) rest_since = fluid.time();
+        if (fluid.time() - rest_since >= hold) break;
+      } else {
+        rest_since = -1;
+      }
     }
+  } catch (const std::exception& e) {
+    rec.abort();  // keep the series and snapshots up to the last good step
+    throw Error(fmt::format("blast: the run stopped at t = {:.4g} ms after {} fluid steps: {}",
+                            fluid.time() * 1e3, drv.fluid_steps(), e.what()));
   }
   prog.finish(fluid.time(), drv.fluid_steps());
   nlohmann::json s = rec.finish(drv, *dem, fluid);

@@ -136,6 +136,11 @@ void add_blast_schema(config::Section& root) {
       .def(std::string("full"))
       .one_of({"paper", "full"})
       .doc("Force set: the study's Eqs. 1-5, or ours (see docs/theory.md).");
+  k.boolean("added_mass")
+      .def(false)
+      .doc(
+          "Add the (explicit) added-mass force of the preset; off by default: explicit added mass "
+          "next to the charge blows up within 2 ms.");
   k.integer("interval").def(50LL).ge(1).doc("DEM steps per fluid step (the study's 50).");
   k.real("eps_min", "-")
       .def(0.4)

@@ -21,6 +21,8 @@ class BlastRecorder {
   /// Records what is due at the current time (everything when `force`).
   void sample(const CoupledDriver& drv, const dem::System& dem, const fluid::Solver& fluid,
               bool force);
+  /// After a failed step: flush what was recorded (series, last snapshot kept as they are).
+  void abort() const { flush_series(); }
   /// Final files, figures; returns the summary keys of SPEC 3.
   nlohmann::json finish(const CoupledDriver& drv, const dem::System& dem,
                         const fluid::Solver& fluid);
