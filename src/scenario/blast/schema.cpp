@@ -26,7 +26,11 @@ void add_blast_schema(config::Section& root) {
       .gt(0)
       .doc("Hole axis distance from the front face (minimum burden).");
   g.real("stemming_length", "m").def(0.07).ge(0).doc("Stemming from the top of the bench down.");
-  g.boolean("stemming_solid").def(true).doc("Stemming as blocked fluid cells (the study's model).");
+  g.boolean("stemming_solid")
+      .def(false)
+      .doc(
+          "Stemming as blocked fluid cells. Only consistent with cut_hole: in the study's model "
+          "the blocks fill the stemming column, so the gas may escape up through it.");
   g.real("charge_radius", "m")
       .def(0.015)
       .gt(0)
