@@ -7,6 +7,7 @@ namespace uwb::scenario {
 const std::vector<Kind>& all_kinds() {
   static const std::vector<Kind> kinds = {
       bubble_kind(),
+      coupled_kind(),
       dem_kind(),
       repose_kind(),
       blast_kind(),

@@ -36,6 +36,7 @@ TEST(Coupler, MomentumBalanceInAMovingCase) {
                                 fluid::graded_nodes(0, 0.1, 0.02, 0.0, 0.03, 0.01));
   for (bool pressure_reaction : {false, true}) {
     CouplingOptions o = options_for("full");
+    o.forces.added_mass = true;
     o.pressure_reaction = pressure_reaction;
     Coupler c(grid, {}, o);
     test::Fields f(grid);

@@ -56,7 +56,7 @@ coupling::FluidView CoupledDriver::flow() {
       fluid_->solid(), {},  {},  {}};
 }
 
-double CoupledDriver::step() {
+double CoupledDriver::step(double dt_cap) {
   const int N = opt_.dem_steps_per_fluid_step;
   const double dt_dem = dem_->dt();
   auto t0 = Clock::now();
@@ -78,7 +78,7 @@ double CoupledDriver::step() {
   timings_.coupling_s += since(t0);
 
   t0 = Clock::now();
-  const double dt = fluid_->step(N * dt_dem);
+  const double dt = fluid_->step(std::min(N * dt_dem, dt_cap));
   ++fluid_steps_;
   timings_.fluid_s += since(t0);
 
@@ -127,12 +127,7 @@ double CoupledDriver::step() {
 void CoupledDriver::advance_to(double t, Progress* progress) {
   const double dt_dem = dem_->dt();
   while (fluid_->time() < t - 0.5 * dt_dem) {
-    // Shorten the last interval so the run lands on t (whole DEM steps).
-    const long long left = std::llround((t - fluid_->time()) / dt_dem);
-    const int saved = opt_.dem_steps_per_fluid_step;
-    if (left < saved) opt_.dem_steps_per_fluid_step = static_cast<int>(std::max(1LL, left));
-    step();
-    opt_.dem_steps_per_fluid_step = saved;
+    step(t - fluid_->time());
     if (progress) progress->update(fluid_->time(), fluid_steps_);
   }
 }

@@ -41,9 +41,10 @@ class CoupledDriver {
  public:
   CoupledDriver(dem::System& dem, fluid::Solver& fluid, CoupledOptions opt);
 
-  /// One coupling interval; returns the fluid step taken.
-  double step();
-  /// Coupling intervals until the fluid time reaches t (the last step is shortened to land on t).
+  /// One coupling interval of at most min(N dt_dem, dt_cap); returns the fluid step taken.
+  double step(double dt_cap = 1e300);
+  /// Coupling intervals until the fluid time is within half a DEM step of t (the last one is
+  /// shortened to land on t).
   void advance_to(double t, Progress* progress = nullptr);
 
   double time() const { return fluid_->time(); }

@@ -122,6 +122,7 @@ std::vector<Check> momentum_balance_prescribed_checks() {
     b.v[p] = {3 * s(rng), s(rng), 2 * s(rng)}, b.w[p] = {50 * s(rng), 50 * s(rng), 50 * s(rng)};
   coupling::CouplingOptions o = coupling::options_for("full");
   o.pressure_reaction = true;  // every force through S and K
+  o.forces.added_mass = true;
   coupling::Coupler c(g, {}, o);
   PrescribedFlow f(g);
   double worst = 0;

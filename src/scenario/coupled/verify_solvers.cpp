@@ -76,13 +76,14 @@ std::vector<Check> still_water_checks() {
   return out;
 }
 
-// 27 blocks falling through water with every force of the full preset: each exchange's force on
-// the blocks equals minus the force on the fluid.
+// 27 blocks falling through water with every force (full preset + added mass): each exchange's
+// force on the blocks equals minus the force on the fluid.
 std::vector<Check> momentum_balance_solver_checks() {
   TankSpec t;
   t.size = {0.1, 0.1, 0.2};
   CoupledOptions o;
   o.coupling = coupling::options_for("full");
+  o.coupling.forces.added_mass = true;  // every force of the library
   o.dem_steps_per_fluid_step = 10;
   auto fl = make_tank_fluid(t, o.coupling.kernel.eps_min);
   auto dm = make_tank_dem(t);
