@@ -52,7 +52,7 @@ void add_blast_schema(config::Section& root) {
                      "(gamma - 1) E / V_gas.");
   c.real("mass", "kg").def(0.8e-3).gt(0).doc("Charge mass.");
   c.real("eta", "-")
-      .def(0.1)
+      .def(0.07)
       .gt(0)
       .le(1)
       .doc(
