@@ -243,7 +243,8 @@ double Solver::step(double dt_cap) {
   const auto t3 = clk::now();
   update_properties();
   // Bubble-dynamics limit: relative pressure change of the gas in this step.
-  double change = 0;
+  double change = 0, sum = 0;
+  for (std::size_t c = 0; c < p_.size(); ++c) sum += p_[c] + alpha_[c];  // NaN detector
   for (std::size_t c = 0; c < p_.size(); ++c)
     if (alpha_[c] < 0.5 && !solid_[c])
       change = std::max(change, std::abs(p_[c] - p_old_[c]) / std::max(p_old_[c], kPressureFloor));
@@ -252,9 +253,10 @@ double Solver::step(double dt_cap) {
   for (int d = 0; d < 3; ++d)
     for (double u : uf_[d]) vmax = std::max(vmax, std::abs(u));
   info_.max_speed = vmax;
-  if (!std::isfinite(vmax) || !std::isfinite(p_[0]))
-    throw Error(fmt::format("fluid: non-finite velocity or pressure at t = {:.6g} s (step {})",
-                            time_, steps_));
+  if (!std::isfinite(vmax) || !std::isfinite(sum))
+    throw Error(fmt::format(
+        "fluid: non-finite velocity, pressure or water fraction at t = {:.6g} s (step {})", time_,
+        steps_));
   const auto t4 = clk::now();
   info_.wall_momentum = std::chrono::duration<double>(t1 - t0).count();
   info_.wall_pressure = std::chrono::duration<double>(t2 - t1).count();

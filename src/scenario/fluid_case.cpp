@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "uwblast/analysis/plot.hpp"
 #include "uwblast/core/error.hpp"
@@ -202,13 +203,15 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   maybe_vtk(true);
   Progress prog("fluid", t_end);
   long long iters = 0;
-  double w_mom = 0, w_p = 0, w_vof = 0, w_other = 0;
+  double w_mom = 0, w_p = 0, w_vof = 0, w_other = 0, clipped = 0;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   try {
     while (s.time() < t_end - 1e-12) {
       s.step(t_end - s.time());
       const auto& li = s.last_step();
       iters += li.pressure_iterations;
+      clipped += li.alpha_clipped;
       w_mom += li.wall_momentum, w_p += li.wall_pressure, w_vof += li.wall_vof,
           w_other += li.wall_other;
       record();
@@ -222,6 +225,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   }
   const double loop_wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - vtk_wall;
+  const double loop_cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;  // includes VTK writing
   prog.finish(s.time(), s.steps());
   csv.flush();
   analysis::plot_series({ctx.out_dir / "series" / "fluid.csv",
@@ -239,6 +243,10 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   out["fluid_steps"] = s.steps();
   out["loop_wall_s"] = loop_wall;
   out["wall_s_per_sim_ms"] = loop_wall / (s.time() * 1e3);
+  // CPU time of the process in the loop: the fair figure on a shared, loaded machine.
+  out["loop_cpu_s"] = loop_cpu;
+  out["cpu_s_per_sim_ms"] = loop_cpu / (s.time() * 1e3);
+  out["cpu_ms_per_step"] = 1e3 * loop_cpu / std::max<long long>(1, s.steps());
   out["wall_ms_per_step"] = 1e3 * loop_wall / std::max<long long>(1, s.steps());
   const double per = 1e3 / std::max<long long>(1, s.steps());
   out["wall_ms_per_step_momentum"] = w_mom * per;
@@ -249,6 +257,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   out["bubble_first_period_ms"] = e.t_min * 1e3;
   out["bubble_rmax_mm"] = std::cbrt(3 * e.v_max / (4 * M_PI)) * 1e3;
   out["bubble_t_rmax_ms"] = e.t_max * 1e3;
+  out["alpha_clipped_volume_rel"] = clipped / csv.data().front()[2];
   out["water_volume_change_rel"] =
       (s.water_volume() - csv.data().front()[2]) / csv.data().front()[2];
   return out;

@@ -1,3 +1,6 @@
 add_executable(uwblast_fluid_tests test_fluid_solver.cpp)
 target_link_libraries(uwblast_fluid_tests PRIVATE uwblast_fluid GTest::gtest_main)
-gtest_discover_tests(uwblast_fluid_tests DISCOVERY_TIMEOUT 60)
+# Under ASan, Open MPI's allocations at MPI_Init are reported as leaks; full stacks let the
+# suppression file match them (no effect on the release build).
+gtest_discover_tests(uwblast_fluid_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;ASAN_OPTIONS=fast_unwind_on_malloc=0")
