@@ -85,20 +85,21 @@ void System::clump_sums(const L&) {
         }
         Vec3 nw;
         const double r = sph_r_[s];
-        const double gap = detail::slot_gap(sl, w.velocity * t, sph_x_[s], r, nw);
+        const double gap = detail::slot_gap(sl, w.shift(t), sph_x_[s], r, nw);
         if (gap >= 0) {
           shear = Vec3{};
           continue;
         }
         const double delta = -gap;
         const Vec3 l = (r - 0.5 * delta) * nw;  // contact -> sphere centre
-        const Vec3 v = vel_[c] + cross(omega_[c], sph_arm_[s] - l) - w.velocity;
+        const Vec3 wv = w.velocity_at(t);
+        const Vec3 v = vel_[c] + cross(omega_[c], sph_arm_[s] - l) - wv;
         Vec3 fw, tr;
         L::contact(coefs_[sph_mat_[s] * nm + w.material], delta, r, sqrt_mass_[c], nw, v, omega_[c],
                    dt, shear, fw, tr);
         f += fw;
         tq += cross(-1.0 * l, fw) + tr;
-        power += dot(fw, w.velocity);
+        power += dot(fw, wv);
       }
       fc += f;
       tc += cross(sph_arm_[s], f) + tq;
@@ -145,8 +146,7 @@ std::size_t System::num_contacts() const {
       const Slot& sl = slots_[sph_slot_entry_[k2]];
       const Wall& w = walls_[sl.wall];
       Vec3 n;
-      if (w.active(time_) && detail::slot_gap(sl, w.velocity * time_, sph_x_[s], sph_r_[s], n) < 0)
-        ++k;
+      if (w.active(time_) && detail::slot_gap(sl, w.shift(time_), sph_x_[s], sph_r_[s], n) < 0) ++k;
     }
   return k;
 }
@@ -175,7 +175,7 @@ Energies System::energies() const {
       const Slot& sl = slots_[slot];
       const Wall& w = walls_[sl.wall];
       Vec3 nn;
-      const double gap = detail::slot_gap(sl, w.velocity * time_, sph_x_[s], sph_r_[s], nn);
+      const double gap = detail::slot_gap(sl, w.shift(time_), sph_x_[s], sph_r_[s], nn);
       if (w.active(time_) && gap < 0)
         e.elastic += L::energy(coefs_[sph_mat_[s] * nm + w.material], -gap, sph_r_[s],
                                wall_shear_[static_cast<std::size_t>(slot) * ns + s]);

@@ -150,7 +150,7 @@ void System::rebuild() {
       const Wall& w = walls_[slots_[k].wall];
       if (!w.active(time_)) continue;
       Vec3 n;
-      if (detail::slot_gap(slots_[k], w.velocity * time_, sph_x_[s], sph_r_[s], n) < skin) {
+      if (detail::slot_gap(slots_[k], w.shift(time_), sph_x_[s], sph_r_[s], n) < skin) {
         sph_slot_entry_.push_back(k);
         cand[static_cast<std::size_t>(k) * ns + s] = 1;
       }

@@ -35,7 +35,6 @@ std::vector<Check> free_rotation() {
       dl = std::max(dl, norm(s.angular_momentum()[0] - l0) / norm(l0));
     }
   }
-  // The orientation must really change: a tumbling body, not a rotation about a fixed axis.
   return {Check::abs("dem.free_rotation.energy_rel_drift", de, 0, 1e-6, "-"),
           Check::abs("dem.free_rotation.angular_momentum_rel_drift", dl, 0, 1e-6, "-")};
 }

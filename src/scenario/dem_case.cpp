@@ -135,6 +135,7 @@ void schema(config::Section& root) {
       .doc("plane; box (inside or outside); cylinder: a finite thin shell.");
   w.string("material").doc("Wall material.");
   w.vec3("velocity", "m/s").def(kZero3).doc("Translation velocity.");
+  w.real("move_from", "s").def(0.0).doc("The wall moves with `velocity` from this time on.");
   w.real("t_on", "s").def(-1e30).doc("Switched on at this time.");
   w.real("t_off", "s").def(1e30).doc("Switched off (released) at this time.");
   w.variant("plane", "point", Type::Vec3, "m").doc("A point on the plane.");
@@ -247,6 +248,7 @@ dem::System build(const config::Table& d) {
             : dem::Wall::cylinder(w.str("name"), w.vec3("base"), w.vec3("axis"), w.real("radius"),
                                   w.real("length"), mat);
     wl.velocity = w.vec3("velocity");
+    wl.move_from = w.real("move_from");
     wl.t_on = w.real("t_on");
     wl.t_off = w.real("t_off");
     s.add_wall(wl);

@@ -222,3 +222,14 @@ TEST(DemEnergy, InelasticImpactDissipatesWhatIsLost) {
   EXPECT_NEAR(e.kinetic() / k0, 0.25, 0.01);  // e^2
   EXPECT_NEAR(e.dissipated / k0, 0.75, 0.01);
 }
+
+TEST(DemWalls, CylinderLiftsOnlyFromMoveFrom) {
+  // The repose test's tube: it stands still until move_from, then rises at constant speed.
+  Wall tube = Wall::cylinder("tube", {0, 0, 0}, {0, 0, 1}, 0.04, 0.15);
+  tube.velocity = {0, 0, 0.05};
+  tube.move_from = 0.5;
+  EXPECT_EQ(tube.shift(0.4), Vec3{});
+  EXPECT_EQ(tube.velocity_at(0.4), Vec3{});
+  EXPECT_NEAR(tube.shift(0.7).z, 0.01, 1e-15);
+  EXPECT_EQ(tube.velocity_at(0.7), tube.velocity);
+}

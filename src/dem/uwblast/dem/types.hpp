@@ -62,8 +62,8 @@ struct Template {
 
 enum class WallShape { Plane, Box, Cylinder };
 
-/// An analytic wall. Moves rigidly with `velocity` from its position at t = 0 and acts only
-/// while t_on <= t < t_off.
+/// An analytic wall. Moves rigidly with `velocity` from t = move_from on (its position until then
+/// is the given one) and acts only while t_on <= t < t_off.
 struct Wall {
   std::string name;
   WallShape shape = WallShape::Plane;
@@ -75,6 +75,8 @@ struct Wall {
   double radius = 0;     // cylinder: radius of the (thin, two-sided) shell
   double length = 0;     // cylinder: length along the axis from `point`
   Vec3 velocity;         // m/s
+  double move_from =
+      0;  // s, when the motion starts (e.g. the repose cylinder lifts after settling)
   double t_on = -std::numeric_limits<double>::infinity();
   double t_off = std::numeric_limits<double>::infinity();
 
@@ -83,6 +85,8 @@ struct Wall {
   static Wall cylinder(std::string name, Vec3 base, Vec3 axis, double radius, double length,
                        int material = 0);
   bool active(double t) const { return t >= t_on && t < t_off; }
+  Vec3 shift(double t) const { return t > move_from ? velocity * (t - move_from) : Vec3{}; }
+  Vec3 velocity_at(double t) const { return t >= move_from ? velocity : Vec3{}; }
 };
 
 /// An extra body acceleration a(t, X) = accel * profile(X) while t_on <= t < t_off, where
