@@ -253,10 +253,16 @@ double Solver::step(double dt_cap) {
   for (int d = 0; d < 3; ++d)
     for (double u : uf_[d]) vmax = std::max(vmax, std::abs(u));
   info_.max_speed = vmax;
-  if (!std::isfinite(vmax) || !std::isfinite(sum))
-    throw Error(fmt::format(
-        "fluid: non-finite velocity, pressure or water fraction at t = {:.6g} s (step {})", time_,
-        steps_));
+  if (!std::isfinite(vmax) || !std::isfinite(sum)) {
+    std::size_t bad = 0;
+    while (bad < p_.size() && std::isfinite(p_[bad]) && std::isfinite(alpha_[bad])) ++bad;
+    const std::size_t c = std::min(bad, p_.size() - 1);
+    throw Error(
+        fmt::format("fluid: non-finite velocity, pressure or water fraction at t = {:.6g} s "
+                    "(step {}): first bad cell ({}, {}, {}) p = {} alpha = {}, max |u| = {}",
+                    time_, steps_, c % nx_, c / nx_ % ny_, c / (std::size_t(nx_) * ny_), p_[c],
+                    alpha_[c], vmax));
+  }
   const auto t4 = clk::now();
   info_.wall_momentum = std::chrono::duration<double>(t1 - t0).count();
   info_.wall_pressure = std::chrono::duration<double>(t2 - t1).count();

@@ -24,7 +24,9 @@ inline double log_cosh(double x) {
 // mean a and neighbours am (lower), ap (upper) along the sweep.
 inline double swept_fraction(double a, double am, double ap, double s0, double s1, double beta) {
   constexpr double tiny = 1e-6;
-  if (a < tiny || a > 1 - tiny || (ap - a) * (a - am) <= 0) return a;  // upwind where not monotone
+  // Upwind where the profile is not monotone, and for a swept length too short to resolve
+  // (1 - cfl rounds to 1).
+  if (a < tiny || a > 1 - tiny || (ap - a) * (a - am) <= 0 || s1 - s0 < 1e-9) return a;
   const double g = ap > am ? 1.0 : -1.0;
   // H(s) = (1 + g tanh(beta (s - s_c))) / 2 with mean a over [0, 1]:
   const double K = std::exp((2 * a - 1) * beta * g);
