@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Side by side: uwblast's fluid solver and OpenFOAM's compressibleInterFoam (shared/peers/openfoam)
+# on the same tank bubble (54 000 cells, 40 ms, dt <= 5e-5 s), one core each, started together.
+# Prints each code's CPU and wall time per simulated ms, their ratio, and each bubble period.
+# Usage: bench/fluid_vs_openfoam.sh [build-dir] (default build); OUT=/tmp/fluid_vs_openfoam.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${1:-build}"
+out="${OUT:-/tmp/fluid_vs_openfoam}"
+peer="$(cd .. && pwd)/shared/peers/openfoam/run.sh"
+[ -x "$build/app/uwblast" ] || { echo "no $build/app/uwblast: build it first" >&2; exit 2; }
+[ -f "$peer" ] || { echo "no OpenFOAM peer at $peer" >&2; exit 2; }
+rm -rf "$out" && mkdir -p "$out"
+(END_TIME=0.04 RUN_DIR="$out/openfoam" nice -n 5 bash "$peer" > "$out/openfoam.log" 2>&1) &
+(OMP_NUM_THREADS=1 nice -n 5 "$build/app/uwblast" run bench/fluid_bubble_tank.toml --out "$out/uwblast" \
+   --threads 1 --set output.vtk_interval=0 > "$out/uwblast.log" 2>&1) &
+wait
+python3 - "$out" <<'PY'
+import json, re, sys
+out = sys.argv[1]
+s = json.load(open(f"{out}/uwblast/summary.json"))
+log = open(f"{out}/openfoam.log").read()
+m = re.search(r"time loop wall=([\d.]+) s cpu=([\d.]+) s", log)
+p = re.search(r"bubble_period_ms=([\d.]+)", log)
+of_wall, of_cpu = float(m.group(1)), float(m.group(2))
+sim_ms = 40.0
+print(f"uwblast : cpu {s['cpu_s_per_sim_ms']:.3f} s/ms  wall {s['wall_s_per_sim_ms']:.3f} s/ms  "
+      f"period {s['bubble_first_period_ms']:.2f} ms  R_max {s['bubble_rmax_mm']:.1f} mm  steps {s['fluid_steps']}")
+print(f"OpenFOAM: cpu {of_cpu/sim_ms:.3f} s/ms  wall {of_wall/sim_ms:.3f} s/ms  period {p.group(1)} ms")
+print(f"ratio OpenFOAM/uwblast: cpu {of_cpu/sim_ms/s['cpu_s_per_sim_ms']:.2f}  wall {of_wall/sim_ms/s['wall_s_per_sim_ms']:.2f}")
+PY
