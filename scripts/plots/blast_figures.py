@@ -51,6 +51,11 @@ def block_views(snap, info, out_dir):
         ax.axvline(info["x_front"] * 1e3, color="k", lw=0.8, ls="--")
         if view == "side":
             ax.axhline(info["water_level"] * 1e3, color="tab:cyan", lw=0.8)
+            if "bench" in info and "cavity" in info:  # the bench in grey, its cavity cut out
+                bx0, bx1, bz0, bz1 = [v * 1e3 for v in info["bench"]]
+                cx0, cx1, cz0, cz1 = [v * 1e3 for v in info["cavity"]]
+                ax.fill([bx0, cx0, cx0, cx1, cx1, bx0], [bz1, bz1, cz0, cz0, bz0, bz0],
+                        color="0.8", zorder=0)
         ax.set_xlabel(lu)
         ax.set_ylabel(lv)
         ax.set_aspect("equal")
