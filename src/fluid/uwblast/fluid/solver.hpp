@@ -9,7 +9,7 @@
 // - Interface: directionally split conservative VOF (Weymouth & Yue 2010) with a 1D THINC
 //   reconstruction of the swept flux (Xiao, Honma & Kono 2005); sharp, bounded, conservative.
 // - Momentum (form A): eps rho Du/Dt = -eps grad p + div(eps tau) + eps rho g + S - K u,
-//   first-order upwind advection, explicit viscosity, K implicit.
+//   minmod-MUSCL upwind advection, explicit viscosity, K implicit.
 // - Projection with the gas compressibility (pressure-based, like compressibleInterFoam):
 //   eps kappa (p^{n+1}-p^n)/dt + div(eps u^{n+1}) + deps/dt = 0, kappa = alpha_g / (gamma p),
 //   a symmetric positive definite 7-point Helmholtz problem solved by hypre (Struct interface,
