@@ -12,7 +12,9 @@
 
 #include "coupled/prescribed.hpp"
 #include "coupled/verification.hpp"
+#include "uwblast/core/log.hpp"
 #include "uwblast/coupling/coupler.hpp"
+#include "uwblast/dem/fill.hpp"
 #include "uwblast/dem/system.hpp"
 
 namespace uwb::scenario::coupled {
@@ -69,7 +71,7 @@ struct Column {
 }  // namespace
 
 std::vector<Check> fluidization_checks() {
-  const double W = 0.06, H = 0.3, cell = 0.01;
+  const double W = 0.06, H = 0.4, cell = 0.01;
   dem::Params dp;
   dp.dt = 5e-5;
   dp.bounds_lo = {-0.01, -0.01, -0.01}, dp.bounds_hi = {W + 0.01, W + 0.01, H + 0.5};
@@ -79,14 +81,11 @@ std::vector<Check> fluidization_checks() {
   s.add_material(m);
   s.add_template(dem::Template::sphere("sphere", 0.5 * kD, kRhoP));
   s.add_wall(dem::Wall::box("column", {0, 0, 0}, {W, W, H + 0.4}, true));
-  std::mt19937 rng(2);
-  std::uniform_real_distribution<double> jit(-0.001, 0.001);
-  int n = 0;
-  for (int k = 0; k < 12; ++k)
-    for (int j = 0; j < 5; ++j)
-      for (int i = 0; i < 5; ++i, ++n)
-        s.add_clump(0, {0.0065 + 0.0117 * i + jit(rng), 0.0065 + 0.0117 * j + jit(rng),
-                        0.007 + 0.0115 * k});
+  // A random loose pour (the DEM's random fill), 480 spheres: about 20 layers once settled.
+  dem::RandomFill rf;
+  rf.count = 480, rf.lo = {0.0051, 0.0051, 0.0051}, rf.hi = {W - 0.0051, W - 0.0051, H - 0.0051};
+  rf.min_gap = 0.0002, rf.seed = 3;
+  const int n = static_cast<int>(dem::random_fill(s, rf).size());
   coupling::CouplingOptions o = coupling::options_for("full");
   o.forces.lift = "none", o.forces.torque = "none", o.forces.added_mass = false;
   o.kernel.eps_min = 0.2;
@@ -112,23 +111,33 @@ std::vector<Check> fluidization_checks() {
     for (std::size_t i = z.size() - 25; i < z.size(); ++i) sum += z[i];
     return sum / 25;
   };
-  run(0.0, 0.6, [] {});  // settle in still water
+  run(0.0, 1.0, [] {});  // settle in still water
   const double h0 = bed_height() + 0.5 * kD;
   const double eps_bed = 1 - n * (M_PI / 6 * kD * kD * kD) / (W * W * h0);
   const double umf = ergun_umf(eps_bed);
-  // Slow ramp of U from 0.5 to 1.5 U_mf; lift-off: the bed top has risen by a quarter diameter.
-  const double ramp_time = 2.0, u0 = 0.5 * umf, u1 = 1.5 * umf;
-  double t = 0, u_lift = 0;
+  // The fluid force on the bed includes the buoyancy (-V grad p with the hydrostatic part), so
+  // the bed is carried when it reaches the full weight.
+  double weight = 0;
+  for (std::size_t b = 0; b < s.num_clumps(); ++b) weight += s.mass()[b] * kG;
+  // Slow ramp of U from 0.5 to 1.5 U_mf. U_mf as measured in a rig: the pressure drop (here the
+  // total fluid force on the bed) carries the bed's weight; and the lift-off itself,
+  // the bed top risen by a quarter diameter.
+  const double ramp_time = 6.0, u0 = 0.5 * umf, u1 = 1.5 * umf;
+  double t = 0, u_force = 0, u_rise = 0;
   const long long steps = std::llround(ramp_time / dt_c);
-  for (long long q = 0; q < steps && u_lift == 0; ++q) {
+  for (long long q = 0; q < steps && u_rise == 0; ++q) {
     const double U = u0 + (u1 - u0) * t / ramp_time;
     run(U, dt_c, [&] {
-      if (bed_height() + 0.5 * kD > h0 + 0.25 * kD) u_lift = U;
+      if (u_force == 0 && col.coupler.totals().on_blocks.z >= weight) u_force = U;
+      if (bed_height() + 0.5 * kD > h0 + 0.25 * kD) u_rise = U;
     });
     t += dt_c;
   }
-  return {Check::rel("coupling.fluidization.bed_porosity", eps_bed, 0.4, 0.1, "-"),
-          Check::rel("coupling.fluidization.lift_off_velocity", u_lift, umf, 0.15, "m/s")};
+  // The poured bed is looser than the Ergun case's lattice (about 0.49 in this 6 d column, wall
+  // dominated); U_mf is Ergun's at the porosity the pour gives (logged).
+  log::info("coupling.fluidization: bed porosity {:.3f}, Ergun U_mf {:.4f} m/s", eps_bed, umf);
+  return {Check::rel("coupling.fluidization.umf_from_pressure_drop", u_force, umf, 0.15, "m/s"),
+          Check::rel("coupling.fluidization.lift_off_velocity", u_rise, umf, 0.15, "m/s")};
 }
 
 }  // namespace uwb::scenario::coupled
