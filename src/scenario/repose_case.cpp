@@ -120,10 +120,10 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   const double t_settle = dem::settle(sys, r.real("settle_time"), ke_rest);
   double fill_top = 0;
   for (auto& p : sys.position()) fill_top = std::max(fill_top, p.z + 0.5 * a);
-  // Lift: the cylinder moves up from its current place (a wall moves as point + v t).
+  // Lift: the cylinder moves up from where it stands, from now on.
   const double v = r.real("lift_speed"), t0 = sys.time();
   sys.wall(cyl).velocity = {0, 0, v};
-  sys.wall(cyl).point = {0, 0, -v * t0};
+  sys.wall(cyl).move_from = t0;
   const double t_lift_end = t0 + r.real("lift_height") / v;
   const double t_end = t_lift_end + r.real("rest_time");
   Progress prog("repose", t_end);
