@@ -11,6 +11,9 @@ ReposeResult repose_angle(const std::vector<Vec3>& c, const ReposeOptions& o) {
   for (auto& p : c) rmax = std::max(rmax, std::hypot(p.x - o.axis_x, p.y - o.axis_y));
   const int nbins = int(rmax / o.bin_width) + 1;
   r.surface.assign(o.sectors, std::vector<double>(nbins, 0.0));
+  // Radius of the block that sets each bin's height: the fit uses it, not the bin centre,
+  // so the bins' width does not bias the slope.
+  std::vector<std::vector<double>> at(o.sectors, std::vector<double>(nbins, 0.0));
   for (auto& p : c) {
     const double dx = p.x - o.axis_x, dy = p.y - o.axis_y;
     const double rad = std::hypot(dx, dy);
@@ -18,7 +21,8 @@ ReposeResult repose_angle(const std::vector<Vec3>& c, const ReposeOptions& o) {
     if (phi < 0) phi += 2 * M_PI;
     const int s = std::min(o.sectors - 1, int(phi / (2 * M_PI) * o.sectors));
     const int b = std::min(nbins - 1, int(rad / o.bin_width));
-    r.surface[s][b] = std::max(r.surface[s][b], p.z + o.top_offset - o.floor_z);
+    const double h = p.z + o.top_offset - o.floor_z;
+    if (h > r.surface[s][b]) r.surface[s][b] = h, at[s][b] = rad;
   }
   for (auto& s : r.surface)
     for (double h : s) r.peak_height = std::max(r.peak_height, h);
@@ -31,7 +35,7 @@ ReposeResult repose_angle(const std::vector<Vec3>& c, const ReposeOptions& o) {
     for (int b = top; b < nbins; ++b) {
       if (h[b] <= 0) continue;
       if (h[b] >= o.lo_frac * r.peak_height && h[b] <= o.hi_frac * r.peak_height)
-        xs.push_back((b + 0.5) * o.bin_width), ys.push_back(h[b]);
+        xs.push_back(at[s][b]), ys.push_back(h[b]);
     }
     double ang = NAN;
     if (xs.size() >= 3) {
