@@ -16,6 +16,9 @@ option(UWBLAST_BUILD_BENCH "Build the benchmarks" ON)
 add_compile_options(-Wall -Wextra)
 if(UWBLAST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports maybe-uninitialized inside std::function/std::variant only when the
+  # sanitizers instrument them (false positives; the Release build checks that warning).
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
