@@ -84,7 +84,7 @@ void Solver::project(double dt) {
       }
   // Initial guess: the last increment, scaled to this step (the pressure changes smoothly in
   // time; a zero guess otherwise). The residual is a volume flux (m^3/s); the tolerance bounds
-  // its RMS volume strain per step, |r| dt / V.
+  // ||r dt||_2 / ||V||_2, the RMS volume strain per step on a uniform grid.
   if (par_.pressure_warm_start && dt_prev_ > 0)
     for (std::size_t c = 0; c < nc; ++c) q_[c] = ratio_dt * dp_prev_[c];
   else

@@ -110,8 +110,8 @@ void schema(config::Section& root) {
       .def(1e-8)
       .gt(0)
       .doc(
-          "Pressure solve (hypre PFMG-PCG): RMS over the cells of the volume error the step "
-          "leaves, |residual| dt / V.");
+          "Pressure solve (hypre PFMG-PCG): ||residual dt|| <= this ||V|| (2-norms over the "
+          "cells; uniform grid: the RMS volume error the step leaves per cell volume).");
   s.real("gravity", "m/s^2").def(9.81).ge(0).doc("Gravitational acceleration (along -z).");
   auto& out = root.sub("output", "Result files.");
   out.real("vtk_interval", "s").def(1e-3).ge(0).doc("Spacing of the VTK frames (0: none).");

@@ -82,8 +82,9 @@ struct FluidParams {
   double max_gas_pressure_change =
       0.05;                 // relative change of gas pressure per step (bubble dynamics)
   double thinc_beta = 3.5;  // interface sharpness of the THINC reconstruction
-  // Pressure solve: stop when the RMS over the cells of |residual| dt / V, the volume error the
-  // step leaves per cell volume, is below this (docs/theory.md, "Fluid solver").
+  // Pressure solve: stop when ||residual dt||_2 <= this * ||V||_2 (on a uniform grid the RMS
+  // over the cells of |residual| dt / V, the volume error the step leaves per cell volume;
+  // docs/theory.md, "Fluid solver").
   double pressure_strain_tol = 1e-8;
   bool pressure_warm_start = true;  // start from the last step's increment (scaled by dt)
   PressureSolverOptions pressure_solver;
