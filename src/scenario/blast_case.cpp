@@ -73,8 +73,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   CoupledOptions opt;
   opt.coupling = coupling::options_for(c.str("coupling.preset"));
   opt.coupling.kernel.eps_min = c.real("coupling.eps_min");
-  opt.coupling.forces.added_mass =
-      opt.coupling.forces.added_mass && c.boolean("coupling.added_mass");
+  opt.coupling.forces.added_mass = c.boolean("coupling.added_mass");  // neither preset has it
   opt.dem_steps_per_fluid_step = int(c.integer("coupling.interval"));
   const auto cells = charge_cells(b.geom, grid);
   if (cells.empty())

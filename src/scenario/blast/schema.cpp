@@ -32,9 +32,11 @@ void add_blast_schema(config::Section& root) {
           "Stemming as blocked fluid cells. Only consistent with cut_hole: in the study's model "
           "the blocks fill the stemming column, so the gas may escape up through it.");
   g.real("charge_radius", "m")
-      .def(0.015)
+      .def(0.035)
       .gt(0)
-      .doc("Radius of the energy-equivalent charge region around the hole axis.");
+      .doc(
+          "Radius of the energy-equivalent charge region around the hole axis (calibrated with "
+          "eta on 0.8 g: docs/calibration.md).");
   g.boolean("cut_hole")
       .def(false)
       .doc(
@@ -52,7 +54,7 @@ void add_blast_schema(config::Section& root) {
                      "(gamma - 1) E / V_gas.");
   c.real("mass", "kg").def(0.8e-3).gt(0).doc("Charge mass.");
   c.real("eta", "-")
-      .def(0.07)
+      .def(0.10)
       .gt(0)
       .le(1)
       .doc(
@@ -143,8 +145,8 @@ void add_blast_schema(config::Section& root) {
   k.boolean("added_mass")
       .def(false)
       .doc(
-          "Add the (explicit) added-mass force of the preset; off by default: explicit added mass "
-          "next to the charge blows up within 2 ms.");
+          "Add the added-mass force (C_a = 0.5, implicit in the coupling); off by default: in "
+          "steady settling it biases the terminal velocity by -4 % (docs/validation.md).");
   k.integer("interval").def(50LL).ge(1).doc("DEM steps per fluid step (the study's 50).");
   k.real("late_after", "s")
       .def(0.1)

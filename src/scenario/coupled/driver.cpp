@@ -71,7 +71,7 @@ coupling::FluidView CoupledDriver::flow() {
       fluid_->solid(), {},  {},  {}};
 }
 
-void CoupledDriver::fraction_into_fluid(const coupling::ParticleView& p) {
+double CoupledDriver::fraction_into_fluid(const coupling::ParticleView& p) {
   const double interval = first_ ? 0.0 : fluid_->time() - last_fraction_time_;
   coupler_.update_fraction(p, interval);
   last_fraction_time_ = fluid_->time();
@@ -79,6 +79,7 @@ void CoupledDriver::fraction_into_fluid(const coupling::ParticleView& p) {
     std::copy(coupler_.eps().begin(), coupler_.eps().end(), fluid_->eps().begin());
     std::copy(coupler_.deps_dt().begin(), coupler_.deps_dt().end(), fluid_->deps_dt().begin());
   }
+  return interval;
 }
 
 void CoupledDriver::prime_fraction() {
@@ -98,8 +99,7 @@ double CoupledDriver::step(double dt_cap) {
     for (std::size_t b = 0; b < p.size(); ++b) applied_[b] = held_.mean_force(b);
     p.applied_force = applied_;
   }
-  const double interval = first_ ? 0.0 : fluid_->time() - last_fraction_time_;
-  fraction_into_fluid(p);
+  const double interval = fraction_into_fluid(p);
   coupler_.exchange(p, flow(), interval);
   auto& S = fluid_->particle_source();
   auto& K = fluid_->particle_drag();

@@ -74,7 +74,7 @@ class CoupledDriver {
 
  private:
   void refresh_blocks();
-  void fraction_into_fluid(const coupling::ParticleView& p);
+  double fraction_into_fluid(const coupling::ParticleView& p);  // returns the interval it used
   coupling::ParticleView blocks() const;
   coupling::FluidView flow();
 
