@@ -36,10 +36,26 @@ void Solver::project(double dt) {
   // V_g [1 - (p^n/p*)^{1/gamma}], linearised about the pressure p* extrapolated from the last
   // step instead of the tangent at p^n (which under-expands a fast-expanding bubble).
   const double ratio_dt = dt_prev_ > 0 ? dt / dt_prev_ : 0.0;
+  // The burn's heat of this step goes to the charge gas by volume; at constant pressure a
+  // joule expands it by (gamma - 1) / (gamma p). Heated cells keep the tangent kappa: their
+  // pressure change is not adiabatic, so the adiabat's secant does not apply (with it a rigid
+  // box would over-predict the pressure rise).
+  double heat_weight = 0;
+  if (heat_step_ > 0)
+    for (int k = 0; k < nz_; ++k)
+      for (int j = 0; j < ny_; ++j)
+        for (int i = 0; i < nx_; ++i) {
+          const std::size_t c = grid_.index(i, j, k);
+          if (!solid_[c])
+            heat_weight += tag_[c] * (1 - alpha_[c]) * eps_[c] * grid_.volume(i, j, k);
+        }
+  const double heat_per_volume = heat_weight > 0 ? heat_step_ / (heat_weight * dt) : 0.0;  // W/m^3
+  const double g_charge = par_.charge.gamma;
   for (std::size_t c = 0; c < nc; ++c) {
     kappa_sec_[c] = kappa_[c];
+    if (heat_per_volume > 0 && tag_[c] > 0 && alpha_[c] < 1) continue;
     if (kappa_[c] == 0 || ratio_dt == 0) continue;
-    const double pn = std::max(p_[c], 1000.0);
+    const double pn = std::max(p_[c], kPressureFloor);
     const double r = std::clamp(1 + ratio_dt * (p_[c] - p_old_[c]) / pn, 0.5, 2.0);
     const double tc = tag_[c];
     const double g = 1.0 / (tc / par_.charge.gamma + (1 - tc) / par_.air.gamma);
@@ -61,6 +77,9 @@ void Solver::project(double dt) {
         const double diag = eps_[c] * kappa_sec_[c] * V / dt;
         a[0] = diag;
         rhs[c] = diag * p_[c] - V * (eps_[c] - eps_old_[c]) / dt;  // deps/dt after the clip
+        if (heat_per_volume > 0 && tag_[c] > 0 && alpha_[c] < 1)
+          rhs[c] += (g_charge - 1) / (g_charge * std::max(p_[c], kPressureFloor)) *
+                    heat_per_volume * tag_[c] * (1 - alpha_[c]) * eps_[c] * V;
       }
   assemble_faces<0>(p_top);
   assemble_faces<1>(p_top);

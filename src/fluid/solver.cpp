@@ -13,7 +13,6 @@
 namespace uwb::fluid {
 
 namespace {
-constexpr double kPressureFloor = 1000.0;  // Pa, as OpenFOAM's pMin: keeps the gas law defined
 
 // Volume fraction of cell [a, b] (per axis) inside box.
 double box_overlap(const Box& bx, const Vec3& a, const Vec3& b) {
@@ -271,6 +270,13 @@ double Solver::step(double dt_cap) {
   eps_old_ = eps_;
   for (std::size_t c = 0; c < eps_.size(); ++c)
     eps_[c] = std::clamp(eps_[c] + dt * deps_dt_[c], par_.eps_min, 1.0);
+  // The charge's burn: the heat of [t, t + dt] at the constant rate.
+  const HeatRelease& burn = par_.charge_heat;
+  heat_step_ =
+      burn.duration > 0
+          ? burn.energy * std::max(0.0, std::min(time_ + dt, burn.duration) - time_) / burn.duration
+          : 0.0;
+  const double mass_before = heat_step_ > 0 ? charge_gas_mass() : 0.0;
   using clk = std::chrono::steady_clock;
   const auto t0 = clk::now();
   predict_momentum(dt);
@@ -280,6 +286,14 @@ double Solver::step(double dt_cap) {
   advect_vof(dt);
   const auto t3 = clk::now();
   update_properties();
+  if (heat_step_ > 0) {
+    // Heated gas is lighter at a given pressure: move the charge's adiabat so that its mass
+    // is what it was before the step (the heat adds energy, not mass).
+    const double mass_after = charge_gas_mass();
+    if (mass_after > 0 && mass_before > 0) rho_charge0_ *= mass_before / mass_after;
+    update_properties();
+    heat_released_ += heat_step_;
+  }
   // Bubble-dynamics limit: relative pressure change of the gas in this step.
   double change = 0, sum = 0;
   for (std::size_t c = 0; c < p_.size(); ++c) sum += p_[c] + alpha_[c];  // NaN detector
@@ -384,6 +398,20 @@ double Solver::charge_gas_volume() const {
         if (!solid_[c]) s += tag_[c] * (1 - alpha_[c]) * eps_[c] * grid_.volume(i, j, k);
       }
   return s;
+}
+
+double Solver::charge_gas_mass() const {
+  double m = 0;
+  for (int k = 0; k < nz_; ++k)
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        if (solid_[c] || tag_[c] <= 0) continue;
+        const double p = std::max(p_[c], kPressureFloor);
+        m += tag_[c] * (1 - alpha_[c]) * eps_[c] * grid_.volume(i, j, k) * rho_charge0_ *
+             std::pow(p / p_charge0_, 1.0 / par_.charge.gamma);
+      }
+  return m;
 }
 
 double Solver::charge_mean_pressure() const {

@@ -106,12 +106,31 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   region.height = cb.hi.z - cb.lo.z;
   region.pressure = q.pressure;
   region.temperature = q.temperature;
+  const double burn_time = c.real("charge.burn_time");
+  if (burn_time > 0) {
+    // A burning charge: its gas starts at the surrounding water's pressure and the rest of
+    // the energy comes as heat over burn_time.
+    const double p_amb = fp.p_atm + fp.gauge_pressure -
+                         fp.rho_water * fp.gravity.z * (b.geom.water_level - region.center.z);
+    const double e_amb = p_amb * v_pore / (b.explosive.gamma - 1);
+    if (!(q.energy > e_amb))
+      throw Error(fmt::format(
+          "blast: charge.burn_time: the charge energy {:.3g} J does not exceed the energy {:.3g} J "
+          "of its pores' gas at the ambient {:.3g} Pa; raise charge.eta or charge.mass",
+          q.energy, e_amb, p_amb));
+    region.pressure = p_amb;
+    region.temperature = p_amb / (q.density * q.gas_constant);
+    fp.charge_heat = {q.energy - e_amb, burn_time};
+  }
   fp.gas_regions.push_back(region);
   log::info(
       "blast: charge {:.2f} g, eta {:.3f}: E = {:.0f} J in {:.3g} cm^3 of pores ({} cells): p0 = "
-      "{:.3g} MPa, T0 = {:.0f} K",
-      b.charge_mass * 1e3, b.eta, q.energy, v_pore * 1e6, cells.size(), q.pressure * 1e-6,
-      q.temperature);
+      "{:.3g} MPa, T0 = {:.0f} K{}",
+      b.charge_mass * 1e3, b.eta, q.energy, v_pore * 1e6, cells.size(), region.pressure * 1e-6,
+      region.temperature,
+      burn_time > 0 ? fmt::format(", {:.0f} J of it burnt over {:.3g} ms", fp.charge_heat.energy,
+                                  burn_time * 1e3)
+                    : std::string());
   fluid::Solver fluid(grid, fp);
   CoupledDriver drv(*dem, fluid, opt);
 
@@ -129,8 +148,8 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
       if (!late && fluid.time() >= late_after) {
         late = true;
         drv.set_dem_steps_per_fluid_step(late_interval);
-        log::info("blast: t = {:.0f} ms, coupling interval now up to {} DEM steps", 1e3 * fluid.time(),
-                  late_interval);
+        log::info("blast: t = {:.0f} ms, coupling interval now up to {} DEM steps",
+                  1e3 * fluid.time(), late_interval);
       }
       drv.step(late ? 1e300 : dt_early);
       rec.sample(drv, *dem, fluid, false);
@@ -154,8 +173,10 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   if (std::fabs(b.charge_mass - 0.8e-3) < 1e-9)
     s["comparison"] = analysis::to_json(analysis::paper_rows_0_8g());
   s["charge_energy_J"] = q.energy;
-  s["charge_pressure_Pa"] = q.pressure;
-  s["charge_temperature_K"] = q.temperature;
+  s["charge_pressure_Pa"] = region.pressure;
+  s["charge_temperature_K"] = region.temperature;
+  s["charge_burn_time_s"] = burn_time;
+  s["charge_heat_released_J"] = fluid.charge_heat_released();
   s["charge_pore_volume_m3"] = v_pore;
   s["charge_mass_g"] = b.charge_mass * 1e3;
   s["eta"] = b.eta;

@@ -129,5 +129,40 @@ TEST(FluidSolver, VelocityInletWithoutOutletIsAnError) {
   EXPECT_THROW(Solver(Grid::uniform({0, 0, 0}, {0.1, 0.1, 0.1}, {4, 4, 4}), p), Error);
 }
 
+TEST(FluidSolver, BurnHeatsARigidBoxOfChargeGas) {
+  // A closed rigid box full of charge gas (pores eps = 0.5) heated at a constant rate Q / tau:
+  // at constant volume p rises by (gamma - 1) Q(t) / V_gas exactly, the gas stays at rest and
+  // keeps its mass.
+  FluidParams p;
+  p.gravity = {0, 0, 0};
+  p.water_level = -1;  // no water
+  p.boundary.fill(Boundary::Wall);
+  p.dt_max = 1e-5;
+  p.pressure_strain_tol = 1e-13;  // the rest check below is at 1e-9 m/s
+  GasRegion g;
+  g.shape = GasRegion::Shape::Box;
+  g.center = {0.05, 0.05, 0.05};
+  g.size = {0.2, 0.2, 0.2};
+  g.pressure = 1e5, g.temperature = 300;
+  p.gas_regions.push_back(g);
+  const double Q = 500.0, tau = 1e-3, gamma = p.charge.gamma;
+  p.charge_heat = {Q, tau};
+  Solver s(Grid::uniform({0, 0, 0}, {0.1, 0.1, 0.1}, {4, 4, 4}), p);
+  std::fill(s.eps().begin(), s.eps().end(), 0.5);
+  const double v_gas = 0.5 * 1e-3, m0 = s.charge_gas_mass();
+  EXPECT_NEAR(m0, v_gas * 1e5 / (p.charge.R_gas * 300), 1e-12);
+  while (s.time() < 0.5 * tau - 1e-12) s.step(0.5 * tau - s.time());
+  EXPECT_NEAR(s.charge_heat_released(), 0.5 * Q, 1e-9 * Q);
+  const double p_half = 1e5 + (gamma - 1) * 0.5 * Q / v_gas;
+  for (double pc : s.pressure()) EXPECT_NEAR(pc, p_half, 1e-6 * p_half);
+  while (s.time() < 2 * tau - 1e-12) s.step(2 * tau - s.time());
+  EXPECT_NEAR(s.charge_heat_released(), Q, 1e-9 * Q);
+  const double p_end = 1e5 + (gamma - 1) * Q / v_gas;
+  for (double pc : s.pressure()) EXPECT_NEAR(pc, p_end, 1e-6 * p_end);
+  EXPECT_NEAR(s.charge_gas_mass(), m0, 1e-9 * m0);
+  for (int d = 0; d < 3; ++d)
+    for (double u : s.face_velocity(d)) EXPECT_NEAR(u, 0.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace uwb::fluid

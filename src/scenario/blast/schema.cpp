@@ -76,6 +76,13 @@ void add_blast_schema(config::Section& root) {
       .le(1)
       .doc("Gaseous part of the products by mass (about 43 %, the rest solid residue).");
   c.real("gamma", "-").def(1.25).gt(1).doc("Heat-capacity ratio of the hot products.");
+  c.real("burn_time", "s")
+      .def(0.0)
+      .ge(0)
+      .doc(
+          "0: the whole energy is in the gas at t = 0 (the study's approach). > 0: the gas starts "
+          "at the ambient pressure and the rest of the energy is released at a constant rate over "
+          "this time (black powder deflagrates).");
 
   auto& b = root.sub("blocks", "Block material and model (SPEC 1 table).");
   b.real("density", "kg/m^3").def(2100.0).gt(0).doc("Cement mortar.");

@@ -32,6 +32,9 @@
 
 namespace uwb::fluid {
 
+inline constexpr double kPressureFloor =
+    1000.0;  // Pa, as OpenFOAM's pMin: keeps the gas law defined
+
 /// An adiabatic ideal gas.
 struct Gas {
   double gamma = 1.4;     // heat-capacity ratio
@@ -58,6 +61,15 @@ struct GasRegion {
   double temperature = 578;     // K (sets the gas density p / (R T))
 };
 
+/// Heat released into the charge gas (the tagged gas) at a constant rate from t = 0 to
+/// `duration`: a deflagrating charge burns over a time instead of starting at full pressure.
+/// Each cell's charge gas takes its share of the rate (by gas volume) and expands by
+/// (gamma - 1) / (gamma p) per joule; its density follows the gas mass (docs/theory.md).
+struct HeatRelease {
+  double energy = 0;    // J, in all
+  double duration = 0;  // s; 0 = none
+};
+
 struct FluidParams {
   double rho_water = 998.0, mu_water = 1.0e-3, mu_gas = 1.8e-5;
   Gas air{1.4, 287.05};             // the ambient gas
@@ -75,6 +87,7 @@ struct FluidParams {
   std::vector<Box> water_boxes;  // further water at t = 0 (e.g. a dam-break column)
   std::vector<Box> obstacles;    // solid: cells whose centre lies inside
   std::vector<GasRegion> gas_regions;
+  HeatRelease charge_heat;       // burn of the charge gas (none by default)
   bool hydrostatic_init = true;  // start from hydrostatic pressure (else uniform outlet pressure)
   double cfl = 0.4;              // convective Courant number (split VOF needs < 0.5)
   double dt_max = 5e-5;          // the configured step, s
@@ -152,6 +165,8 @@ class Solver {
   double gas_volume() const;            // sum (1 - alpha) eps V over fluid cells, m^3
   double charge_gas_volume() const;     // tagged bubble: sum c (1 - alpha) eps V
   double charge_mean_pressure() const;  // gas-volume-weighted mean pressure of the tagged bubble
+  double charge_gas_mass() const;       // sum c (1 - alpha) eps V rho_charge(p), kg
+  double charge_heat_released() const { return heat_released_; }  // J so far
   double alpha_min() const;
   double alpha_max() const;
 
@@ -209,6 +224,7 @@ class Solver {
   double volume_norm_ = 0;  // sqrt(sum of V^2 over the fluid cells), m^3
   double rho_charge0_ = 1, p_charge0_ = 1, rho_air0_ = 1, p_air0_ = 1;
   double time_ = 0, dt_prev_ = 0, last_gas_change_ = 0;
+  double heat_step_ = 0, heat_released_ = 0;  // J released in this step, in all
   long long steps_ = 0;
   int sweep_order_ = 0;
   StepInfo info_;
