@@ -54,7 +54,7 @@ void add_blast_schema(config::Section& root) {
                      "(gamma - 1) E / V_gas.");
   c.real("mass", "kg").def(0.8e-3).gt(0).doc("Charge mass.");
   c.real("eta", "-")
-      .def(0.10)
+      .def(0.17)
       .gt(0)
       .le(1)
       .doc(
@@ -77,12 +77,12 @@ void add_blast_schema(config::Section& root) {
       .doc("Gaseous part of the products by mass (about 43 %, the rest solid residue).");
   c.real("gamma", "-").def(1.25).gt(1).doc("Heat-capacity ratio of the hot products.");
   c.real("burn_time", "s")
-      .def(0.0)
+      .def(2.5e-3)
       .ge(0)
       .doc(
           "0: the whole energy is in the gas at t = 0 (the study's approach). > 0: the gas starts "
           "at the ambient pressure and the rest of the energy is released at a constant rate over "
-          "this time (black powder deflagrates).");
+          "this time (black powder deflagrates; calibrated with eta on 0.8 g).");
 
   auto& b = root.sub("blocks", "Block material and model (SPEC 1 table).");
   b.real("density", "kg/m^3").def(2100.0).gt(0).doc("Cement mortar.");
