@@ -8,6 +8,7 @@
 
 #include "registry.hpp"
 #include "uwblast/analysis/report.hpp"
+#include "uwblast/analysis/repose.hpp"
 #include "uwblast/core/config.hpp"
 #include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
@@ -113,6 +114,21 @@ int cmd_schema(const std::string& kind) {
   return 0;
 }
 
+/// The repose case's heap measurement on any set of block centres (e.g. a peer code's heap).
+int cmd_repose_angle(const std::string& csv, const analysis::ReposeOptions& o) {
+  const auto c = analysis::read_centres_csv(csv);
+  const auto r = analysis::repose_angle(c, o);
+  nlohmann::json j;
+  j["repose_angle_deg"] = r.angle_deg;
+  j["repose_angle_spread_deg"] = r.spread_deg;
+  j["repose_sector_angles_deg"] = r.sector_angle_deg;
+  j["repose_sectors_used"] = r.sectors_used;
+  j["heap_height_mm"] = r.peak_height * 1e3;
+  j["blocks_total"] = c.size();
+  std::printf("%s\n", j.dump(2).c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -167,6 +183,22 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingDirectory);
 
+  std::string heap_csv;
+  analysis::ReposeOptions heap_opt;
+  double block_edge = 0.01;
+  auto* hang = app.add_subcommand(
+      "repose-angle", "Measure the angle of repose of a heap of blocks (as the repose case does)");
+  hang->add_option("csv", heap_csv, "Block centres, CSV with columns x,y,z (m)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  hang->add_option("--edge", block_edge, "Block edge (m): radial bin width and centre-to-top x2")
+      ->check(CLI::PositiveNumber);
+  hang->add_option("--sectors", heap_opt.sectors, "Angular sectors")->check(CLI::PositiveNumber);
+  hang->add_option("--flank-lo", heap_opt.lo_frac, "Lowest flank height / peak height")
+      ->check(CLI::Range(0.0, 1.0));
+  hang->add_option("--flank-hi", heap_opt.hi_frac, "Highest flank height / peak height")
+      ->check(CLI::Range(0.0, 1.0));
+
   auto* sch = app.add_subcommand("schema", "Print the case-file reference (Markdown)");
   sch->add_option("--kind", kind, "Only this kind");
 
@@ -177,6 +209,11 @@ int main(int argc, char** argv) {
     if (*check) return cmd_check(case_path, sets);
     if (*val) return cmd_validate(only, json, fast, list);
     if (*sch) return cmd_schema(kind);
+    if (*hang) {
+      heap_opt.bin_width = block_edge;
+      heap_opt.top_offset = 0.5 * block_edge;
+      return cmd_repose_angle(heap_csv, heap_opt);
+    }
     if (*swp) {
       split_key_values(vary, "--vary", sweep.key, sweep.values);
       if (!repeat.empty())

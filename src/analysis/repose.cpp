@@ -1,7 +1,13 @@
 #include "uwblast/analysis/repose.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "uwblast/core/error.hpp"
 
 namespace uwb::analysis {
 
@@ -57,6 +63,48 @@ ReposeResult repose_angle(const std::vector<Vec3>& c, const ReposeOptions& o) {
     r.angle_deg = NAN;
   }
   return r;
+}
+
+std::vector<Vec3> read_centres_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(fmt::format("{}: cannot open", path));
+  auto split = [](const std::string& line) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    return f;
+  };
+  std::string line;
+  if (!std::getline(in, line))
+    throw Error(fmt::format("{}:1: empty file (want a header x,y,z)", path));
+  const auto head = split(line);
+  int col[3] = {-1, -1, -1};
+  for (int k = 0; k < int(head.size()); ++k)
+    for (int d = 0; d < 3; ++d)
+      if (head[k] == std::string(1, char('x' + d))) col[d] = k;
+  if (col[0] < 0 || col[1] < 0 || col[2] < 0)
+    throw Error(fmt::format("{}:1: header '{}' lacks a column x, y or z", path, line));
+  std::vector<Vec3> c;
+  for (int ln = 2; std::getline(in, line); ++ln) {
+    if (line.empty()) continue;
+    const auto f = split(line);
+    Vec3 p;
+    for (int d = 0; d < 3; ++d) {
+      std::size_t used = 0;
+      try {
+        if (col[d] >= int(f.size())) throw std::invalid_argument("missing");
+        p[d] = std::stod(f[col[d]], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0)
+        throw Error(
+            fmt::format("{}:{}: column {} is not a number: '{}'", path, ln, char('x' + d), line));
+    }
+    c.push_back(p);
+  }
+  if (c.empty()) throw Error(fmt::format("{}: no rows", path));
+  return c;
 }
 
 }  // namespace uwb::analysis

@@ -63,6 +63,28 @@ Template Template::cube_block(std::string name, double edge, double density, dou
   return t;
 }
 
+Template Template::cube_grid(std::string name, double edge, double density, int n,
+                             double sphere_radius, double offset, int material) {
+  if (n < 2) throw Error("DEM template '" + name + "': a cube grid needs >= 2 spheres per edge");
+  if (!(sphere_radius > 0) || !(offset > 0))
+    throw Error("DEM template '" + name + "': sphere radius and offset must be > 0");
+  Template t;
+  t.name = std::move(name);
+  const double step = 2.0 * offset / (n - 1);
+  // x fastest, as cube_block orders its spheres (n = 2 gives the same template).
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        t.spheres.push_back({{-offset + i * step, -offset + j * step, -offset + k * step},
+                             sphere_radius,
+                             material});
+  t.volume = edge * edge * edge;
+  t.mass = density * t.volume;
+  const double inertia = t.mass * edge * edge / 6.0;
+  t.inertia = {inertia, inertia, inertia, 0, 0, 0};
+  return t;
+}
+
 Wall Wall::plane(std::string name, Vec3 point, Vec3 normal, int material) {
   Wall w;
   w.name = std::move(name);

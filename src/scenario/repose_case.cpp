@@ -7,6 +7,7 @@
 
 #include "uwblast/analysis/plot.hpp"
 #include "uwblast/analysis/repose.hpp"
+#include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
 #include "uwblast/core/output.hpp"
 #include "uwblast/core/progress.hpp"
@@ -77,8 +78,23 @@ void schema(config::Section& root) {
       .def(std::string("cdt"))
       .one_of({"cdt", "edem", "none"})
       .doc("Rolling-friction sub-model (see dem.rolling_model).");
-  b.real("sphere_radius", "m").def(0.0025).gt(0).doc("Radius of the 8 spheres.");
-  b.real("sphere_offset", "m").def(0.0025).ge(0).doc("Sphere centres at (+-o, +-o, +-o).");
+  b.integer("spheres_per_edge")
+      .def(2LL)
+      .ge(2)
+      .le(4)
+      .doc(
+          "The block is n x n x n spheres (2 = the study's 8-sphere block; 3 = a sharper cube of "
+          "27), always with the solid cube's mass, inertia and volume.");
+  b.real("sphere_radius", "m")
+      .def(0.0)
+      .ge(0)
+      .doc("Radius of the spheres; 0 = edge / (2 n): they touch each other and the cube's faces.");
+  b.real("sphere_offset", "m")
+      .def(0.0)
+      .ge(0)
+      .doc(
+          "Outermost sphere centres at +-offset on each axis, the n centres evenly spaced; 0 = "
+          "edge / 2 - sphere_radius (the spheres fill the cube).");
 
   auto& d = root.sub("dem", "Time stepping and output.");
   d.real("dt", "s").def(0.0).ge(0).doc("Time step; 0 = rayleigh_fraction x the Rayleigh time.");
@@ -88,6 +104,28 @@ void schema(config::Section& root) {
       .le(1)
       .doc("Step as a fraction of the Rayleigh time when dt = 0.");
   d.real("vtk_interval", "s").def(0.1).ge(0).doc("Spacing of the VTK frames (0 = none).");
+}
+
+/// The block: n x n x n spheres with the cube's mass and inertia; explicit sphere sizes must
+/// keep the spheres inside the cube and touching (a gappy clump is not a block).
+dem::Template block_template(const config::Table& b, int material) {
+  const double a = b.real("edge");
+  const int n = int(b.integer("spheres_per_edge"));
+  const double r =
+      b.real("sphere_radius") > 0 ? b.real("sphere_radius") : dem::Template::filling_radius(a, n);
+  const double o = b.real("sphere_offset") > 0 ? b.real("sphere_offset") : 0.5 * a - r;
+  const double tol = 1e-9 * a;
+  if (o + r > 0.5 * a + tol)
+    throw Error(fmt::format(
+        "{}: keys 'sphere_radius' = {:g} m, 'sphere_offset' = {:g} m: the spheres stick out of "
+        "the {:g} m cube (need offset + radius <= edge / 2)",
+        b.where(b.is_set("sphere_radius") ? "sphere_radius" : "sphere_offset"), r, o, a));
+  if (!(o > 0) || 2 * o / (n - 1) > 2 * r + tol)
+    throw Error(fmt::format(
+        "{}: keys 'sphere_radius' = {:g} m, 'sphere_offset' = {:g} m: with {} spheres per edge "
+        "the spheres do not touch (need offset > 0 and 2 offset / (n - 1) <= 2 radius)",
+        b.where(b.is_set("sphere_offset") ? "sphere_offset" : "sphere_radius"), r, o, n));
+  return dem::Template::cube_grid("block", a, b.real("density"), n, r, o, material);
 }
 
 nlohmann::json run(const config::Table& c, const RunContext& ctx) {
@@ -111,8 +149,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
     m_cyl = sys.add_material({"cylinder", b.real("youngs_modulus"), b.real("poisson_ratio")});
     sys.set_interaction(m, m_cyl, {b.real("restitution"), mu_cyl, b.real("rolling_friction")});
   }
-  const int tmpl = sys.add_template(dem::Template::cube_block(
-      "block", a, b.real("density"), b.real("sphere_radius"), b.real("sphere_offset"), m));
+  const int tmpl = sys.add_template(block_template(b, m));
   sys.add_wall(dem::Wall::plane("plate", {0, 0, 0}, {0, 0, 1}, m));
   const int cyl = sys.add_wall(dem::Wall::cylinder("cylinder", {0, 0, 0}, {0, 0, 1}, R, L, m_cyl));
 
@@ -195,6 +232,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   s["dem_dt_s"] = sys.dt();
   s["friction"] = b.real("friction");
   s["rolling_friction"] = b.real("rolling_friction");
+  s["spheres_per_block"] = sys.templates()[tmpl].spheres.size();
   s["simulated_time_s"] = sys.time();
   return s;
 }

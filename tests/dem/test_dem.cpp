@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
 #include "uwblast/dem/fill.hpp"
 #include "uwblast/dem/system.hpp"
@@ -31,6 +33,46 @@ TEST(DemTemplate, SphereAndCube) {
   EXPECT_NEAR(c.mass, 2.1e-3, 1e-15);
   EXPECT_NEAR(c.volume, 1e-6, 1e-18);
   EXPECT_NEAR(c.inertia[2], 2.1e-3 * 1e-4 / 6, 1e-15);
+}
+
+TEST(DemTemplate, CubeGridFillsTheCube) {
+  const double a = 0.01;
+  // n = 2 with the filling radius and offset is the bench block, sphere for sphere.
+  const Template b2 = Template::cube_block("b", a, 2100, 2.5e-3, 2.5e-3);
+  const Template g2 = Template::cube_grid("g", a, 2100, 2, Template::filling_radius(a, 2),
+                                          Template::filling_offset(a, 2));
+  ASSERT_EQ(g2.spheres.size(), b2.spheres.size());
+  for (std::size_t i = 0; i < g2.spheres.size(); ++i) {
+    EXPECT_DOUBLE_EQ(g2.spheres[i].radius, b2.spheres[i].radius);
+    for (int d = 0; d < 3; ++d) EXPECT_DOUBLE_EQ(g2.spheres[i].offset[d], b2.spheres[i].offset[d]);
+  }
+  // n = 3: 27 spheres of a/6 that touch each other and the cube's faces, centred on the
+  // centre of mass; mass, volume and inertia of the solid cube (not of the spheres).
+  const double r = Template::filling_radius(a, 3), o = Template::filling_offset(a, 3);
+  EXPECT_NEAR(r, a / 6, 1e-15);
+  const Template g3 = Template::cube_grid("g", a, 2100, 3, r, o);
+  ASSERT_EQ(g3.spheres.size(), 27u);
+  EXPECT_NEAR(g3.mass, 2.1e-3, 1e-15);
+  EXPECT_NEAR(g3.volume, 1e-6, 1e-18);
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(g3.inertia[d], 2.1e-3 * a * a / 6, 1e-15);
+  for (int d = 3; d < 6; ++d) EXPECT_EQ(g3.inertia[d], 0.0);
+  Vec3 sum, lo{1, 1, 1}, hi{-1, -1, -1};
+  for (auto& sp : g3.spheres) {
+    sum += sp.offset;
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], sp.offset[d] - sp.radius);
+      hi[d] = std::max(hi[d], sp.offset[d] + sp.radius);
+    }
+  }
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(sum[d], 0, 1e-15);
+    EXPECT_NEAR(lo[d], -a / 2, 1e-15);  // the extent is the cube's
+    EXPECT_NEAR(hi[d], a / 2, 1e-15);
+  }
+  EXPECT_NEAR(norm(g3.spheres[1].offset - g3.spheres[0].offset), 2 * r, 1e-15);  // touching
+  EXPECT_NEAR(bounding_radius(g3), std::sqrt(3.0) * o + r, 1e-15);
+  EXPECT_THROW(Template::cube_grid("g", a, 2100, 1, r, o), Error);
+  EXPECT_THROW(Template::cube_grid("g", a, 2100, 3, 0.0, o), Error);
 }
 
 TEST(DemTemplate, CentreOfMassAndParallelAxis) {

@@ -3,6 +3,7 @@
 // is the highest block top per (angular sector, radial bin) around the heap axis; in each sector
 // a least-squares line is fitted to the surface over the flank (heights between lo_frac and
 // hi_frac of the heap's peak height); the angle is atan(-slope), averaged over the sectors.
+#include <string>
 #include <vector>
 
 #include "uwblast/core/vec3.hpp"
@@ -28,5 +29,9 @@ struct ReposeResult {
 };
 
 ReposeResult repose_angle(const std::vector<Vec3>& centres, const ReposeOptions& o);
+
+/// Block centres from a CSV file with a header naming columns x, y and z (in any order, others
+/// ignored): a heap.csv of the repose case or a peer code's final state.
+std::vector<Vec3> read_centres_csv(const std::string& path);
 
 }  // namespace uwb::analysis

@@ -59,6 +59,14 @@ struct Template {
   /// volume of the solid cube.
   static Template cube_block(std::string name, double edge, double density, double sphere_radius,
                              double offset, int material = 0);
+  /// A sharper cube: n x n x n spheres of radius sphere_radius, centres evenly spaced from
+  /// -offset to +offset on each axis (n >= 2; n = 2 is cube_block). Mass, inertia and volume of
+  /// the solid cube, as for cube_block. filling_radius/filling_offset: the spheres touch
+  /// their neighbours and the cube's faces (r = a / 2n, offset = a/2 - r).
+  static Template cube_grid(std::string name, double edge, double density, int n,
+                            double sphere_radius, double offset, int material = 0);
+  static double filling_radius(double edge, int n) { return edge / (2.0 * n); }
+  static double filling_offset(double edge, int n) { return 0.5 * edge - filling_radius(edge, n); }
 };
 
 enum class WallShape { Plane, Box, Cylinder };
