@@ -36,7 +36,11 @@ endforeach()
 add_test(NAME repose.angle_rises_with_friction COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
          -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/data/repose_small.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/repose_small
          -P ${CMAKE_CURRENT_SOURCE_DIR}/repose_trend.cmake)
-set_tests_properties(repose.angle_rises_with_friction PROPERTIES LABELS slow)
+set_tests_properties(repose.angle_rises_with_friction PROPERTIES LABELS "slow;repose")
+add_test(NAME repose.input_and_angle_cli COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
+         -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/data/repose_small.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/repose_cli
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/repose_cli.cmake)
+set_tests_properties(repose.input_and_angle_cli PROPERTIES LABELS repose)
 add_test(NAME blast.small_scenario COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
          -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/blast_small
          -P ${CMAKE_CURRENT_SOURCE_DIR}/blast_small.cmake)

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "uwblast/analysis/pile.hpp"
+#include "uwblast/analysis/repose.hpp"
 #include "uwblast/core/error.hpp"
 #include "uwblast/scenario/blast/bench.hpp"
 #include "uwblast/scenario/blast/charge.hpp"
@@ -83,6 +86,37 @@ TEST(Pile, MotionTrackerPeaksAndRest) {
 }
 
 #include "uwblast/analysis/repose.hpp"
+
+TEST(Repose, CentresReadFromCsvByColumnName) {
+  const auto path = std::filesystem::temp_directory_path() / "uwb_test_centres.csv";
+  {
+    std::ofstream f(path);
+    f << "id,z,x,y\n1,0.005,0.1,-0.2\n2,1.5e-2,0,3\n";
+  }
+  const auto c = analysis::read_centres_csv(path.string());
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].x, 0.1);
+  EXPECT_EQ(c[0].y, -0.2);
+  EXPECT_EQ(c[0].z, 0.005);
+  EXPECT_EQ(c[1].z, 0.015);
+  {
+    std::ofstream f(path);
+    f << "x,y,z\n1,2,3\n1,2,oops\n";
+  }
+  try {
+    analysis::read_centres_csv(path.string());
+    ADD_FAILURE() << "a bad number was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(":3: column z is not a number"), std::string::npos)
+        << e.what();
+  }
+  {
+    std::ofstream f(path);
+    f << "x,y\n1,2\n";
+  }
+  EXPECT_THROW(analysis::read_centres_csv(path.string()), Error);
+  std::filesystem::remove(path);
+}
 
 TEST(Repose, ConeAngleRecoveredDespiteStrayBlocks) {
   // Blocks stacked as a cone of 35 degrees (surface z = H - r tan 35), plus two stray blocks.

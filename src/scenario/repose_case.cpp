@@ -182,11 +182,21 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   const double t_end = t_lift_end + r.real("rest_time");
   Progress prog("repose", t_end);
   const long long chunk = std::max(1LL, static_cast<long long>(std::lround(1e-3 / sys.dt())));
+  // Once the cylinder's rim is above every block it touches nothing any more (it goes on
+  // rising): from then on the heap may come to rest before the lift's end. Saves the idle
+  // part of the lift (more than half of it for the default rig).
+  const double reach = dem::bounding_radius(sys.templates()[tmpl]);
+  double t_clear = -1;
   while (sys.time() < t_end) {
     sys.advance(chunk);
     rec.sample(sys);
     prog.update(sys.time(), sys.steps());
-    if (sys.time() > t_lift_end) {
+    if (t_clear < 0) {
+      double top = 0;
+      for (auto& p : sys.position()) top = std::max(top, p.z + reach);
+      if (v * (sys.time() - t0) > top) t_clear = sys.time();
+    }
+    if (t_clear >= 0 || sys.time() > t_lift_end) {
       const auto e = sys.energies();
       if (e.kinetic() / double(n) < ke_rest) break;
     }
@@ -228,6 +238,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   s["blocks_total"] = n;
   s["fill_height_mm"] = fill_top * 1e3;
   s["settle_time_s"] = t_settle;
+  s["lift_cleared_s"] = t_clear >= 0 ? t_clear - t0 : NAN;  // rim above every block
   s["dem_steps"] = sys.steps();
   s["dem_dt_s"] = sys.dt();
   s["friction"] = b.real("friction");

@@ -1,0 +1,46 @@
+# The repose case's input checks on the block template (an error with file:line, key and value,
+# nothing run) and `uwblast repose-angle` on a heap the test writes (a cone of 35 degrees).
+execute_process(COMMAND ${UWB} check ${CASE} --set blocks.spheres_per_edge=5
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "key 'blocks.spheres_per_edge': value 5 out of range; allowed: 2 <= x <= 4")
+  message(FATAL_ERROR "spheres_per_edge = 5 accepted or unclear:\n${err}")
+endif()
+foreach(bad "blocks.sphere_radius=0.001;do not touch" "blocks.sphere_offset=0.004;stick out of")
+  list(GET bad 0 set)
+  list(GET bad 1 pat)
+  string(REGEX REPLACE "=.*" "" key "${set}")
+  execute_process(COMMAND ${UWB} -q run ${CASE} --set ${set} --out ${OUT}/bad --threads 1
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(rc EQUAL 0 OR NOT err MATCHES "--set ${key}: keys 'sphere_radius' = .* m, 'sphere_offset' = .* m: .*${pat}")
+    message(FATAL_ERROR "--set ${set} accepted or unclear:\n${err}")
+  endif()
+endforeach()
+# A cone of blocks, surface z = H - r tan 35 deg (H = 8 cm), as Repose.ConeAngleRecovered... builds it.
+set(rows "x,y,z")
+foreach(i RANGE -15 15)
+  foreach(j RANGE -15 15)
+    math(EXPR r2 "${i} * ${i} + ${j} * ${j}")
+    foreach(k RANGE 0 7)
+      # top of a block at (k + 1) cm <= 8 cm - r tan 35: (8 - k - 1)^2 >= r^2 tan^2 35 = 0.4903 r^2
+      math(EXPR lhs "(7 - ${k}) * (7 - ${k}) * 10000")
+      math(EXPR rhs "${r2} * 4903")
+      if(${k} LESS_EQUAL 6 AND lhs GREATER_EQUAL rhs)
+        math(EXPR z "${k} * 10 + 5")
+        string(APPEND rows "\n${i}e-2,${j}e-2,${z}e-3")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+string(APPEND rows "\n25e-2,0,5e-3\n0,-22e-2,5e-3")  # two stray blocks, ignored by the fit
+file(MAKE_DIRECTORY ${OUT})
+file(WRITE ${OUT}/cone.csv "${rows}\n")
+execute_process(COMMAND ${UWB} repose-angle ${OUT}/cone.csv RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "\"repose_angle_deg\": ([0-9.]+)")
+  message(FATAL_ERROR "repose-angle failed on the cone")
+endif()
+set(angle ${CMAKE_MATCH_1})
+if(angle LESS 32.5 OR angle GREATER 37.5)
+  message(FATAL_ERROR "cone of 35 deg measured as ${angle} deg")
+endif()
