@@ -14,7 +14,7 @@ rm -rf "$DIR"; mkdir -p "$DIR"
 cp "$HERE/repose.in" "$DIR/"
 python3 "$HERE/cylinder_stl.py" "$DIR/tube.stl" 0.04 0.8 64 0.1
 t0=$(date +%s)
-PRIMES=(0 49979687 67867967 86028121 15485863 32452843)  # LIGGGHTS seeds must be primes
+PRIMES=(0 49979687 67867967 86028121 49979693 67867979 86028157)  # primes, none used by the deck
 (cd "$DIR" && liggghts -in repose.in -var seed "${PRIMES[$SEED]}" "$@" -log log.liggghts > screen.txt 2>&1)
 t1=$(date +%s)
 python3 "$HERE/block_centres.py" "$DIR/final.dump" 8 > "$DIR/heap.csv"
