@@ -24,16 +24,16 @@ if(NOT EXISTS ${OUT}/figures/sweep_repose_angle_deg.png OR NOT EXISTS ${OUT}/swe
   message(FATAL_ERROR "sweep or heap figures missing")
 endif()
 # `uwblast repose-angle` on a run's heap.csv measures what the run reported.
-file(READ ${OUT}/run_1/summary.json summary)
+file(READ ${OUT}/run_2/summary.json summary)
 string(REGEX MATCH "\"repose_angle_deg\": ([-0-9.e]+)" _ "${summary}")
 set(a_run ${CMAKE_MATCH_1})
-execute_process(COMMAND ${UWB} repose-angle ${OUT}/run_1/heap.csv --sectors 4 OUTPUT_VARIABLE out
+execute_process(COMMAND ${UWB} repose-angle ${OUT}/run_2/heap.csv --sectors 4 OUTPUT_VARIABLE out
                 RESULT_VARIABLE rc)
 string(REGEX MATCH "\"repose_angle_deg\": ([-0-9.e]+)" _ "${out}")
 set(a_cli ${CMAKE_MATCH_1})
-message("run_1: ${a_run} deg in summary.json, ${a_cli} deg by repose-angle")
+message("run_2 (mu 0.6, seed 1): ${a_run} deg in summary.json, ${a_cli} deg by repose-angle")
 if(NOT rc EQUAL 0 OR "${a_cli}" STREQUAL "")
-  message(FATAL_ERROR "repose-angle failed on run_1/heap.csv")
+  message(FATAL_ERROR "repose-angle failed on run_2/heap.csv")
 endif()
 # Same to 1e-4 degree (heap.csv holds the positions to ~1e-9 m): compare in units of 1e-4 degree.
 foreach(v a_run a_cli)
