@@ -350,7 +350,10 @@ double System::first_half(double h) {
       lb = rotate_inv(q, L);
       w = rotate(q, Vec3{lb.x * ii.x, lb.y * ii.y, lb.z * ii.z});
     }
-    const double qn = 1 / std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    // The step's rotations are exact, so |q| leaves 1 only by round-off: one Newton step of
+    // 1/sqrt about 1 (error 3/8 e^2 for |q|^2 = 1 + e) replaces a division and a root.
+    const double q2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    const double qn = std::abs(q2 - 1) < 1e-8 ? 1.5 - 0.5 * q2 : 1 / std::sqrt(q2);
     q = {q.w * qn, q.x * qn, q.y * qn, q.z * qn};
     quat_[c] = q;
     omega_[c] = w;
