@@ -22,9 +22,10 @@ def main():
             ax.scatter([p[0] * 1e3 for p in pts], [p[2] * 1e3 for p in pts], c=[p[1] for p in pts],
                        cmap="viridis", s=14, marker="s", linewidths=0)
             top = max(p[2] for p in pts) * 1e3 + 5
-            for sgn in (-1, 1):  # lines of the measured angle through the peak
-                r = top / math.tan(math.radians(angle))
-                ax.plot([0, sgn * r], [top, 0], "r--", lw=1)
+            if math.isfinite(angle) and angle > 0.5:  # a flat heap (or none) has no flank line
+                for sgn in (-1, 1):  # lines of the measured angle through the peak
+                    r = top / math.tan(math.radians(angle))
+                    ax.plot([0, sgn * r], [top, 0], "r--", lw=1)
             ax.set_ylabel("z (mm)")
         else:
             ax.scatter([p[0] * 1e3 for p in pts], [p[1] * 1e3 for p in pts], c=[p[2] for p in pts],

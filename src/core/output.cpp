@@ -42,7 +42,7 @@ void CsvSeries::flush() const {
   for (auto& r : rows_) {
     for (std::size_t i = 0; i < r.size(); ++i) {
       if (i) s += ',';
-      s += fmt::format("{:.9g}", r[i]);
+      s += fmt::format("{}", r[i]);  // shortest text that reads back to the same double
     }
     s += '\n';
   }
