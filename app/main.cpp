@@ -118,12 +118,7 @@ int cmd_schema(const std::string& kind) {
 int cmd_repose_angle(const std::string& csv, const analysis::ReposeOptions& o) {
   const auto c = analysis::read_centres_csv(csv);
   const auto r = analysis::repose_angle(c, o);
-  nlohmann::json j;
-  j["repose_angle_deg"] = r.angle_deg;
-  j["repose_angle_spread_deg"] = r.spread_deg;
-  j["repose_sector_angles_deg"] = r.sector_angle_deg;
-  j["repose_sectors_used"] = r.sectors_used;
-  j["heap_height_mm"] = r.peak_height * 1e3;
+  nlohmann::json j = analysis::to_json(r);
   j["blocks_total"] = c.size();
   std::printf("%s\n", j.dump(2).c_str());
   return 0;

@@ -107,4 +107,14 @@ std::vector<Vec3> read_centres_csv(const std::string& path) {
   return c;
 }
 
+nlohmann::json to_json(const ReposeResult& r) {
+  nlohmann::json j;
+  j["repose_angle_deg"] = r.angle_deg;
+  j["repose_angle_spread_deg"] = r.spread_deg;
+  j["repose_sector_angles_deg"] = r.sector_angle_deg;
+  j["repose_sectors_used"] = r.sectors_used;
+  j["heap_height_mm"] = r.peak_height * 1e3;
+  return j;
+}
+
 }  // namespace uwb::analysis

@@ -226,12 +226,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
                             {ctx.out_dir.string(), fmt::format("{:.3f}", res.angle_deg),
                              fmt::format("{:.3f}", res.spread_deg)});
 
-  nlohmann::json s;
-  s["repose_angle_deg"] = res.angle_deg;
-  s["repose_angle_spread_deg"] = res.spread_deg;
-  s["repose_sector_angles_deg"] = res.sector_angle_deg;
-  s["repose_sectors_used"] = res.sectors_used;
-  s["heap_height_mm"] = res.peak_height * 1e3;
+  nlohmann::json s = analysis::to_json(res);
   // Work of the lifted cylinder on the blocks (its friction drags them up): energy the heap
   // did not get from its own fall.
   s["lift_work_J"] = sys.energies().work_in;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "uwblast/core/vec3.hpp"
 
 namespace uwb::analysis {
@@ -29,6 +31,10 @@ struct ReposeResult {
 };
 
 ReposeResult repose_angle(const std::vector<Vec3>& centres, const ReposeOptions& o);
+
+/// The summary keys of a measurement: repose_angle_deg, repose_angle_spread_deg,
+/// repose_sector_angles_deg, repose_sectors_used, heap_height_mm.
+nlohmann::json to_json(const ReposeResult& r);
 
 /// Block centres from a CSV file with a header naming columns x, y and z (in any order, others
 /// ignored): a heap.csv of the repose case or a peer code's final state.
