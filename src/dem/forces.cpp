@@ -2,6 +2,7 @@
 // clump sums in which each sphere gathers its j-side pairs and wall contacts in a fixed order. No
 // atomics, so the result is bit-identical for any thread count.
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "contact_law.hpp"
 #include "uwblast/core/error.hpp"
@@ -9,11 +10,12 @@
 
 namespace uwb::dem {
 
-/// Pass over the spheres as the i side of their pairs (pairs are sorted by i): each pair's force
-/// is computed once; i sums its side at once, the j side is stored for the gather below.
+/// Pass over the spheres of the awake clumps: each pair's force is computed once, by its i side
+/// when i is awake (which sums its own share at once), else by its j side (a sleeper's own sums
+/// are not needed). The j side is stored for the gather below. Pairs of two sleepers are skipped:
+/// neither moved, so their force and history are unchanged and unused.
 template <class L>
 void System::pair_forces(const L&) {
-  const int ns = static_cast<int>(num_spheres());
   const double dt = dt_;
   const Vec3* x = sph_x_.data();
   const Vec3* arm = sph_arm_.data();
@@ -21,50 +23,78 @@ void System::pair_forces(const L&) {
   const int* clump = sph_clump_.data();
   const Vec3* vel = vel_.data();
   const Vec3* om = omega_.data();
-#pragma omp parallel for schedule(static) if (ns > 512)
-  for (int i = 0; i < ns; ++i) {
-    Vec3 fi, ti;
-    const Vec3 xi = x[i];
-    const int ci = clump[i];
-    for (int p = sph_ipair_start_[i]; p < sph_ipair_start_[i + 1]; ++p) {
-      const int j = pair_j_[p];
-      const Vec3 d = x[j] - xi;
-      const double d2 = norm2(d), rs = pair_rsum_[p];
-      if (d2 >= rs * rs) {
-        pair_shear_[p] = pair_f_[p] = pair_tj_[p] = Vec3{};
-        continue;
-      }
-      const double dist = std::sqrt(d2);
-      const Vec3 n = d * (1.0 / dist);  // one division, not three
-      const double delta = rs - dist;
-      const int cj = clump[j];
-      const Vec3 li = (rad[i] - 0.5 * delta) * n,
-                 lj = (rad[j] - 0.5 * delta) * n;  // centre -> contact
-      const Vec3 vi = vel[ci] + cross(om[ci], arm[i] + li);
-      const Vec3 vj = vel[cj] + cross(om[cj], arm[j] - lj);
-      Vec3 f, tri, trj;
-      L::contact(coefs_[pair_coef_[p]], delta, pair_rstar_[p], pair_sqrt_mstar_[p], n, vj - vi,
-                 om[ci], om[cj], arm[i] + li, arm[j] - lj, dt, pair_shear_[p], f, tri, trj);
-      pair_f_[p] = f;                           // on j; -f on i
-      pair_tj_[p] = cross(-1.0 * lj, f) + trj;  // on j, about its centre
-      fi -= f;
-      ti += cross(li, -1.0 * f) + tri;
+  const char* asleep = asleep_.data();
+  const double v_wake = params_.sleep_speed;
+  const bool any_asleep = n_asleep_ > 0;
+  // Pair p between spheres i and j: stores the force and torque on j, returns those on i.
+  auto pair = [&](int p, int i, int j, Vec3& fi, Vec3& ti) {
+    const Vec3 d = x[j] - x[i];
+    const double d2 = norm2(d), rs = pair_rsum_[p];
+    if (d2 >= rs * rs) {
+      pair_shear_[p] = pair_f_[p] = pair_tj_[p] = Vec3{};
+      return false;
     }
-    sph_f_[i] = fi;
-    sph_t_[i] = ti;
+    const double dist = std::sqrt(d2);
+    const Vec3 n = d * (1.0 / dist);  // one division, not three
+    const double delta = rs - dist;
+    const int ci = clump[i], cj = clump[j];
+    const Vec3 li = (rad[i] - 0.5 * delta) * n,
+               lj = (rad[j] - 0.5 * delta) * n;  // centre -> contact
+    const Vec3 vi = vel[ci] + cross(om[ci], arm[i] + li);
+    const Vec3 vj = vel[cj] + cross(om[cj], arm[j] - lj);
+    Vec3 f, tri, trj;
+    L::contact(coefs_[pair_coef_[p]], delta, pair_rstar_[p], pair_sqrt_mstar_[p], n, vj - vi,
+               om[ci], om[cj], arm[i] + li, arm[j] - lj, dt, pair_shear_[p], f, tri, trj);
+    pair_f_[p] = f;                           // on j; -f on i
+    pair_tj_[p] = cross(-1.0 * lj, f) + trj;  // on j, about its centre
+    fi -= f;
+    ti += cross(li, -1.0 * f) + tri;
+    return norm2(f) > 0;
+  };
+  const int na = static_cast<int>(awake_.size());
+  for (auto& w : wake_lists_) w.clear();
+#pragma omp parallel if (na > 64)
+  {
+    std::vector<int>& wakes = wake_lists_[omp_get_thread_num()];
+#pragma omp for schedule(static)
+    for (int k = 0; k < na; ++k) {
+      const int c = awake_[k];
+      const bool moving = motion_[c] > v_wake;  // it wakes the sleepers it touches
+      for (int i = sph_begin_[c]; i < sph_begin_[c + 1]; ++i) {
+        Vec3 fi, ti;
+        for (int p = sph_ipair_start_[i]; p < sph_ipair_start_[i + 1]; ++p) {
+          const int j = pair_j_[p];
+          if (pair(p, i, j, fi, ti) && any_asleep && moving && asleep[clump[j]])
+            wakes.push_back(clump[j]);
+        }
+        sph_f_[i] = fi;
+        sph_t_[i] = ti;
+        if (!any_asleep) continue;
+        for (int e = sph_jpair_start_[i]; e < sph_jpair_start_[i + 1]; ++e) {
+          const int p = sph_jpair_entry_[e], other = pair_i_[p];
+          if (!asleep[clump[other]]) continue;  // computed by its awake i side
+          Vec3 fo, to;                          // the sleeper's share: not needed
+          if (pair(p, other, i, fo, to) && moving) wakes.push_back(clump[other]);
+        }
+      }
+    }
   }
 }
 
-/// Pass over the clumps: each sphere gathers the j side of its pairs and its wall contacts (in a
-/// fixed order), then the clump sums its spheres' forces and torques about the centre of mass.
+/// Pass over the awake clumps: each sphere gathers the j side of its pairs and its wall contacts
+/// (in a fixed order), then the clump sums its spheres' forces and torques about the centre of
+/// mass. Then the sleepers to wake: those a moving clump touched (flags, so the order of the
+/// per-thread lists does not matter) and those whose external load changed.
 template <class L>
 void System::clump_sums(const L&) {
   const int n = static_cast<int>(num_clumps());
   const int ns = static_cast<int>(num_spheres());
   const int nm = static_cast<int>(materials_.size());
   const double dt = dt_, t = time_;
-#pragma omp parallel for schedule(static) if (n > 512)
-  for (int c = 0; c < n; ++c) {
+  const int na = static_cast<int>(awake_.size());
+#pragma omp parallel for schedule(static) if (na > 64)
+  for (int a = 0; a < na; ++a) {
+    const int c = awake_[a];
     Vec3 fc, tc;
     double power = 0;
     for (int s = sph_begin_[c]; s < sph_begin_[c + 1]; ++s) {
@@ -108,6 +138,12 @@ void System::clump_sums(const L&) {
     t_contact_[c] = tc;
     clump_wall_power_[c] = power;
   }
+  if (n_asleep_ > 0) {
+    for (auto& w : wake_lists_)
+      for (int c : w) wake_[c] = 1;
+    for (int c = 0; c < n; ++c)
+      if (asleep_[c] && !wake_[c]) wake_[c] = load_changed(c);
+  }
   if (max_wall_speed_ > 0) {
     double p = 0;
     for (int c = 0; c < n; ++c) p += clump_wall_power_[c];
@@ -115,14 +151,20 @@ void System::clump_sums(const L&) {
   }
 }
 
+/// A sleeper's external load (the fluid force) has changed since it fell asleep.
+bool System::load_changed(int c) const {
+  const double w = params_.wake_force * mass_[c] * norm(params_.gravity);
+  return norm(f_ext_[c] - f_sleep_[c]) > w || norm(t_ext_[c] - t_sleep_[c]) > w * rim_[c];
+}
+
 void System::compute_forces() {
+  list_awake();
   const auto& m = params_.model;
   if (m.normal != "hertz" || m.tangential != "mindlin")
     throw Error(fmt::format(
         "DEM contact model normal='{}' tangential='{}' unknown; available: hertz, mindlin",
         m.normal, m.tangential));
-  using law::CdtRolling, law::EdemRolling, law::HertzNormal, law::MindlinTangential,
-      law::NoRolling;
+  using law::CdtRolling, law::EdemRolling, law::HertzNormal, law::MindlinTangential, law::NoRolling;
   if (m.rolling == "cdt") {
     const law::Law<HertzNormal, MindlinTangential, CdtRolling> l;
     pair_forces(l);
@@ -136,7 +178,8 @@ void System::compute_forces() {
     pair_forces(l);
     clump_sums(l);
   } else {
-    throw Error(fmt::format("DEM rolling model '{}' unknown; available: cdt, edem, none", m.rolling));
+    throw Error(
+        fmt::format("DEM rolling model '{}' unknown; available: cdt, edem, none", m.rolling));
   }
 }
 

@@ -3,6 +3,7 @@
 #include "uwblast/dem/system.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 #include <Eigen/Dense>
 #include <cmath>
 
@@ -140,6 +141,15 @@ int System::add_clump(int ti, Vec3 x, Quat q, Vec3 v, Vec3 w, int tag) {
   t_contact_.push_back({});
   clump_wall_power_.push_back(0);
   clump_power_.push_back(0);
+  asleep_.push_back(0);
+  wake_.push_back(0);
+  quiet_.push_back(0);
+  motion_.push_back(0);
+  f_sleep_.push_back({});
+  t_sleep_.push_back({});
+  double rim = 0;
+  for (auto& s : t.spheres) rim = std::max(rim, norm(s.offset) + s.radius);
+  rim_.push_back(rim);
   for (auto& s : t.spheres) {
     sph_clump_.push_back(c);
     sph_mat_.push_back(s.material);
@@ -170,7 +180,7 @@ Wall& System::wall(int i) {
 }
 
 void System::set_velocity(int c, Vec3 v, Vec3 w) {
-  (void)vel_.at(c);
+  wake(c);
   const Vec3 I{1 / inv_inertia_[c].x, 1 / inv_inertia_[c].y, 1 / inv_inertia_[c].z};
   const Vec3 wb = rotate_inv(quat_[c], w);
   const double before = initialized_ ? energies().total() : 0;
@@ -181,11 +191,39 @@ void System::set_velocity(int c, Vec3 v, Vec3 w) {
 }
 
 void System::set_position(int c, Vec3 x, Quat q) {
-  pos_.at(c) = x;
+  wake(c);
+  pos_[c] = x;
   q = normalized(q);
   quat_out_[c] = q;
   quat_[c] = normalized(q * conj(tmpl_principal_[tmpl_[c]]));
   dirty_ = true;
+}
+
+void System::wake(int c) {
+  asleep_.at(c) = 0;
+  wake_[c] = 0;
+  quiet_[c] = 0;
+}
+
+void System::wake_all() {
+  for (std::size_t c = 0; c < num_clumps(); ++c) wake(static_cast<int>(c));
+}
+
+std::size_t System::num_asleep() const {
+  std::size_t n = 0;
+  for (char a : asleep_) n += a != 0;
+  return n;
+}
+
+void System::list_awake() {
+  const std::size_t n = num_clumps();
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (wake_lists_.size() < threads) wake_lists_.resize(threads);
+  if (!sleeping() && awake_.size() == n) return;
+  awake_.clear();
+  for (std::size_t c = 0; c < n; ++c)
+    if (!asleep_[c]) awake_.push_back(static_cast<int>(c));
+  n_asleep_ = n - awake_.size();
 }
 
 std::vector<double> System::volume() const {
@@ -255,6 +293,16 @@ void System::initialize() {
       c.sqrt_8g_star = std::sqrt(8 * c.g_star);
     }
   if (nm > 65535) throw Error("DEM: too many materials");
+  if (sleeping()) {
+    bool moving_wall = false;
+    for (auto& w : walls_) moving_wall |= norm(w.velocity) > 0;
+    if (moving_wall || !body_accels_.empty())
+      throw Error(
+          "DEM: sleeping clumps (sleep_speed > 0) cannot be used with moving walls or extra body "
+          "accelerations: nothing would wake the clumps they push");
+    if (!(params_.sleep_time >= 0) || !(params_.wake_force > 0))
+      throw Error("DEM: sleeping needs sleep_time >= 0 and wake_force > 0");
+  }
   // Wall slots.
   slots_.clear();
   max_wall_speed_ = 0;
@@ -319,8 +367,11 @@ double System::first_half(double h) {
   const Vec3 g = params_.gravity;
   const bool extra = !body_accels_.empty();
   double m2 = 0;  // a max is exact in any order
-#pragma omp parallel for schedule(static) reduction(max : m2) if (n > 512)
-  for (int c = 0; c < n; ++c) {
+  list_awake();
+  const int na = static_cast<int>(awake_.size());
+#pragma omp parallel for schedule(static) reduction(max : m2) if (na > 512)
+  for (int a = 0; a < na; ++a) {
+    const int c = awake_[a];
     const Vec3 ab = extra ? body_accel(c) : g;
     Vec3 v = vel_[c] + (0.5 * h * inv_mass_[c]) * (f_contact_[c] + f_ext_[c]) + (0.5 * h) * ab;
     Vec3 L = ang_mom_[c] + (0.5 * h) * (t_contact_[c] + t_ext_[c]);
@@ -384,9 +435,13 @@ int System::second_half(double h) {
   const int n = static_cast<int>(num_clumps());
   const Vec3 g = params_.gravity, lo = params_.bounds_lo, hi = params_.bounds_hi;
   const bool extra = !body_accels_.empty();
+  const bool sleep = sleeping() && time_ >= params_.sleep_after;
+  const double v_sleep = params_.sleep_speed;
   int bad = n;  // a min is exact in any order
-#pragma omp parallel for schedule(static) reduction(min : bad) if (n > 512)
-  for (int c = 0; c < n; ++c) {
+  const int na = static_cast<int>(awake_.size());
+#pragma omp parallel for schedule(static) reduction(min : bad) if (na > 512)
+  for (int a = 0; a < na; ++a) {
+    const int c = awake_[a];
     const Vec3 ab = extra ? body_accel(c) : g;
     const Vec3 v =
         vel_[c] + (0.5 * h * inv_mass_[c]) * (f_contact_[c] + f_ext_[c]) + (0.5 * h) * ab;
@@ -406,7 +461,22 @@ int System::second_half(double h) {
     if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z) || x.x < lo.x || x.y < lo.y ||
         x.z < lo.z || x.x > hi.x || x.y > hi.y || x.z > hi.z)
       bad = std::min(bad, c);
+    if (!sleep) continue;
+    motion_[c] = norm(v) + norm(omega_[c]) * rim_[c];
+    quiet_[c] = motion_[c] < v_sleep ? quiet_[c] + h : 0;
+    if (quiet_[c] >= params_.sleep_time && quiet_[c] > 0) {
+      asleep_[c] = 1;
+      vel_[c] = omega_[c] = ang_mom_[c] = Vec3{};
+      motion_[c] = 0;
+      f_sleep_[c] = f_ext_[c];
+      t_sleep_[c] = t_ext_[c];
+      clump_power_[c] = clump_wall_power_[c] = 0;
+    }
   }
+  // Sleepers woken by this step's forces move again from the next step.
+  if (n_asleep_ > 0)
+    for (int c = 0; c < n; ++c)
+      if (asleep_[c] && wake_[c]) wake(c);
   return bad < n ? bad : -1;
 }
 
@@ -458,6 +528,7 @@ void System::step() {
     const char a = walls_[w].active(time_);
     if (a != wall_active_[w]) switched = true, wall_active_[w] = a;
   }
+  if (switched) wake_all();
   const double half = 0.5 * params_.skin;
   if (switched || m2 > half * half || max_wall_speed_ * (time_ - wall_build_time_) > half)
     rebuild();

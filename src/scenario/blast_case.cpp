@@ -32,7 +32,9 @@ void set_buoyancy(dem::System& s, double rho_water, const Vec3& g, double water_
 // The shot's DEM system: the same walls and blocks as the settled one, plaster gone (t_off = 0).
 std::unique_ptr<dem::System> settled_system(const BlastSetup& b, const dem::Params& par,
                                             double rho_w) {
-  dem::System settle(par);
+  dem::Params settle_par = par;
+  settle_par.sleep_speed = 0;  // the stack settles whole
+  dem::System settle(settle_par);
   build_dem(settle, b, 1e300);
   set_buoyancy(settle, rho_w, par.gravity, b.geom.water_level);
   const double t_settle = b.table->real("dem.settle_time");
@@ -58,6 +60,10 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   par.dt = c.real("dem.dt");
   par.skin = c.real("dem.skin");
   par.model.rolling = c.str("blocks.rolling_model");
+  par.sleep_speed = c.real("dem.sleep_speed");
+  par.sleep_time = c.real("dem.sleep_time");
+  par.sleep_after = c.real("dem.sleep_after");
+  par.wake_force = c.real("dem.wake_force");
   par.bounds_lo = {-1e-3, -1e-3, -1e-3};
   par.bounds_hi = b.geom.tank + Vec3{1e-3, 1e-3, 0.5};  // the open top: blocks may fly up
   fluid::FluidParams fp = fluid_params(b);
@@ -157,7 +163,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
       rec.sample(drv, *dem, fluid, false);
       int moving = 0;
       for (auto& v : dem->velocity()) moving += norm(v) > v_rest;
-      prog.set_note(fmt::format("{} blocks moving", moving));
+      prog.set_note(fmt::format("{} blocks moving, {} asleep", moving, dem->num_asleep()));
       prog.update(fluid.time(), drv.fluid_steps());
       if (moving == 0 && fluid.time() > 0.01) {
         if (rest_since < 0) rest_since = fluid.time();

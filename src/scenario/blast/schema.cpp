@@ -120,6 +120,25 @@ void add_blast_schema(config::Section& root) {
   d.real("dt", "s").def(1e-6).gt(0).doc(
       "DEM time step (the study's 1e-6 s, 23 % of the Rayleigh time).");
   d.real("skin", "m").def(0.5e-3).gt(0).doc("Verlet skin of the neighbour lists.");
+  d.real("sleep_speed", "m/s")
+      .def(0.005)
+      .ge(0)
+      .doc(
+          "A block whose speed plus rim speed (v + w r) stays below this for sleep_time is frozen "
+          "until a "
+          "block touching it moves faster, its fluid force changes or a wall switches (0: off; "
+          "half of run.rest_speed by default).");
+  d.real("sleep_time", "s").def(0.02).ge(0).doc("How long a block must be slow to fall asleep.");
+  d.real("sleep_after", "s")
+      .def(0.1)
+      .ge(0)
+      .doc("No block sleeps before this time (the bubble's pulsation is over by 0.1 s).");
+  d.real("wake_force", "-")
+      .def(0.05)
+      .gt(0)
+      .doc(
+          "A change of the fluid force on a sleeping block above this fraction of its weight "
+          "wakes it.");
   d.real("settle_time", "s")
       .def(0.02)
       .ge(0)

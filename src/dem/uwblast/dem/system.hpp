@@ -105,7 +105,11 @@ class System {
   const std::vector<Vec3>& contact_torque() const { return t_contact_; }
   /// Angular momentum of each clump about its centre of mass (world frame).
   const std::vector<Vec3>& angular_momentum() const { return ang_mom_; }
-  /// Set a clump's velocities (e.g. a test's initial condition) at the current time.
+  /// Sleeping (Params::sleep_speed > 0): 1 for a clump that is asleep (frozen, v = w = 0).
+  const std::vector<char>& asleep() const { return asleep_; }
+  std::size_t num_asleep() const;
+  void wake_all();
+  /// Set a clump's velocities (e.g. a test's initial condition) at the current time; wakes it.
   void set_velocity(int c, Vec3 v, Vec3 angular_velocity);
   void set_position(int c, Vec3 x, Quat q);
 
@@ -133,6 +137,10 @@ class System {
   int second_half(double h);
   void update_omega();
   [[noreturn]] void fail(int clump) const;
+  bool sleeping() const { return params_.sleep_speed > 0; }
+  bool load_changed(int clump) const;
+  void list_awake();
+  void wake(int clump);
   Vec3 body_accel(int c) const;
 
   Params params_;
@@ -160,6 +168,15 @@ class System {
   std::vector<Quat> quat_, quat_out_;  // principal frame -> world; template frame -> world
   std::vector<Vec3> f_ext_, t_ext_, f_contact_, t_contact_;
   std::vector<double> clump_wall_power_, clump_power_;
+  // Sleeping: state, wake request (set by the force pass, applied at the end of the step), time
+  // spent below sleep_speed, |v| + |w| r_rim at the last step, r_rim, and the external load at
+  // the time it fell asleep.
+  std::vector<char> asleep_, wake_;
+  std::vector<double> quiet_, motion_, rim_;
+  std::vector<Vec3> f_sleep_, t_sleep_;
+  std::vector<int> awake_;  // the clumps to integrate this step, in index order
+  std::size_t n_asleep_ = 0;
+  std::vector<std::vector<int>> wake_lists_;  // per thread: sleepers touched by a moving clump
 
   // Spheres (SoA, contiguous per clump).
   std::vector<int> sph_clump_, sph_mat_;

@@ -29,8 +29,8 @@ struct Interaction {
 struct ContactModel {
   std::string normal = "hertz";        // hertz: Hertz with EDEM's restitution damping
   std::string tangential = "mindlin";  // mindlin: Mindlin no-slip spring with history, Coulomb cap
-  std::string rolling = "cdt";  // cdt: constant directional torque (arm R*); edem: EDEM's
-                                // own-rotation torque with the contact-to-COM arm; none
+  std::string rolling = "cdt";         // cdt: constant directional torque (arm R*); edem: EDEM's
+                                       // own-rotation torque with the contact-to-COM arm; none
 };
 
 /// One sphere of a clump template, in the template frame (offset from the centre of mass).
@@ -117,6 +117,18 @@ struct Params {
   ContactModel model;
   /// A clump outside this box is an error (the run stops with a diagnostic); empty: no limit.
   Vec3 bounds_lo{-1e30, -1e30, -1e30}, bounds_hi{1e30, 1e30, 1e30};
+  /// Sleeping clumps (off while sleep_speed = 0). From sleep_after on, a clump whose speed
+  /// |v| + |w| r_rim (r_rim: its farthest sphere surface from the centre of mass) stays below
+  /// sleep_speed for sleep_time stops (v = w = 0): it is no longer integrated and its contacts
+  /// with other sleepers are not recomputed (their forces cannot change while neither moves).
+  /// It wakes when a clump touching it moves faster than sleep_speed, when its external force
+  /// changes by more than wake_force x m |g| (or the torque by that x r_rim) since it fell
+  /// asleep, or when a wall switches on or off. Not allowed with moving walls or extra body
+  /// accelerations (nothing would wake the sleepers they push).
+  double sleep_speed = 0;    // m/s
+  double sleep_time = 0.02;  // s
+  double sleep_after = 0;    // s
+  double wake_force = 0.05;  // - (of the clump's weight)
 };
 
 }  // namespace uwb::dem
