@@ -142,7 +142,7 @@ void System::clump_sums(const L&) {
     for (auto& w : wake_lists_)
       for (int c : w) wake_[c] = 1;
     for (int c = 0; c < n; ++c)
-      if (asleep_[c] && !wake_[c]) wake_[c] = load_changed(c);
+      if (asleep_[c] && !wake_[c] && load_changed(c)) wake_[c] = 2;
   }
   if (max_wall_speed_ > 0) {
     double p = 0;

@@ -6,6 +6,7 @@
 #include <omp.h>
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 #include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
@@ -259,6 +260,44 @@ double System::dt() const {
   return params_.dt > 0 ? params_.dt : params_.rayleigh_fraction * rayleigh_time();
 }
 
+void System::set_dt(double dt) {
+  if (!(dt > 0)) throw Error(fmt::format("DEM: time step {} s must be > 0", dt));
+  prepare();
+  dt_ = dt;
+  log::info("DEM time step now {:.3g} s = {:.1f} % of the Rayleigh time {:.3g} s", dt,
+            100 * dt / rayleigh_time(), rayleigh_time());
+}
+
+double System::hertz_contact_time(double v) const {
+  if (!(v > 0)) return std::numeric_limits<double>::infinity();
+  std::vector<char> used_mat(materials_.size(), 0), wall_mat(materials_.size(), 0);
+  double r_min = 1e300, m_min = 1e300;
+  for (int t : tmpl_) {
+    m_min = std::min(m_min, templates_[t].mass);
+    for (auto& s : templates_[t].spheres)
+      used_mat[s.material] = 1, r_min = std::min(r_min, s.radius);
+  }
+  for (auto& w : walls_) wall_mat[w.material] = 1;
+  const std::size_t nm = materials_.size();
+  double tc = std::numeric_limits<double>::infinity();
+  auto hertz = [&](double e_star, double r_star, double m_star) {
+    return 2.87 * std::pow(m_star * m_star / (r_star * e_star * e_star * v), 0.2);
+  };
+  auto e_star = [&](std::size_t a, std::size_t b) {
+    const Material &ma = materials_[a], &mb = materials_[b];
+    return 1 / ((1 - ma.poisson_ratio * ma.poisson_ratio) / ma.youngs_modulus +
+                (1 - mb.poisson_ratio * mb.poisson_ratio) / mb.youngs_modulus);
+  };
+  for (std::size_t a = 0; a < nm; ++a) {
+    if (!used_mat[a]) continue;
+    for (std::size_t b = 0; b < nm; ++b) {
+      if (used_mat[b]) tc = std::min(tc, hertz(e_star(a, b), 0.5 * r_min, 0.5 * m_min));
+      if (wall_mat[b]) tc = std::min(tc, hertz(e_star(a, b), r_min, m_min));
+    }
+  }
+  return tc;
+}
+
 void System::initialize() {
   if (pos_.empty()) throw Error("DEM: no clumps");
   if (!initialized_) {
@@ -439,7 +478,8 @@ int System::second_half(double h) {
   const double v_sleep = params_.sleep_speed;
   int bad = n;  // a min is exact in any order
   const int na = static_cast<int>(awake_.size());
-#pragma omp parallel for schedule(static) reduction(min : bad) if (na > 512)
+  long long fell = 0;  // asleep in this step
+#pragma omp parallel for schedule(static) reduction(min : bad) reduction(+ : fell) if (na > 512)
   for (int a = 0; a < na; ++a) {
     const int c = awake_[a];
     const Vec3 ab = extra ? body_accel(c) : g;
@@ -466,6 +506,7 @@ int System::second_half(double h) {
     quiet_[c] = motion_[c] < v_sleep ? quiet_[c] + h : 0;
     if (quiet_[c] >= params_.sleep_time && quiet_[c] > 0) {
       asleep_[c] = 1;
+      ++fell;
       vel_[c] = omega_[c] = ang_mom_[c] = Vec3{};
       motion_[c] = 0;
       f_sleep_[c] = f_ext_[c];
@@ -473,10 +514,14 @@ int System::second_half(double h) {
       clump_power_[c] = clump_wall_power_[c] = 0;
     }
   }
+  sleep_stats_.sleeps += fell;
   // Sleepers woken by this step's forces move again from the next step.
   if (n_asleep_ > 0)
     for (int c = 0; c < n; ++c)
-      if (asleep_[c] && wake_[c]) wake(c);
+      if (asleep_[c] && wake_[c]) {
+        ++(wake_[c] == 2 ? sleep_stats_.wakes_by_load : sleep_stats_.wakes_by_contact);
+        wake(c);
+      }
   return bad < n ? bad : -1;
 }
 

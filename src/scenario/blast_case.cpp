@@ -53,6 +53,26 @@ std::unique_ptr<dem::System> settled_system(const BlastSetup& b, const dem::Para
   return shot;
 }
 
+// The late DEM step, if it resolves the fastest block's Hertz impact with 20 steps or more.
+void switch_to_late_step(dem::System& dem, double dt_late) {
+  if (dt_late == dem.dt()) return;
+  double v_max = 0;
+  for (auto& v : dem.velocity()) v_max = std::max(v_max, norm(v));
+  const double steps = dem.hertz_contact_time(v_max) / dt_late;
+  if (steps < 20) {
+    log::info(
+        "blast: DEM step stays {:.3g} s: {:.3g} s would resolve the fastest impact ({:.2f} "
+        "m/s) with {:.0f} steps only",
+        dem.dt(), dt_late, v_max, steps);
+    return;
+  }
+  log::info(
+      "blast: the fastest block moves at {:.2f} m/s: its Hertz impact takes {:.0f} steps of "
+      "{:.3g} s",
+      v_max, steps, dt_late);
+  dem.set_dt(dt_late);
+}
+
 nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   const BlastSetup b = BlastSetup::from(c);
   const auto& run = c.sub("run");
@@ -70,7 +90,8 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   // The fluid's own cap is the late one; the early phase is capped by the interval N dt_dem.
   const double dt_early = fp.dt_max, late_after = c.real("coupling.late_after");
   const int late_interval = int(c.integer("coupling.late_interval"));
-  fp.dt_max = std::max(dt_early, late_interval * par.dt);
+  const double dt_late = c.real("dem.dt_late") > 0 ? c.real("dem.dt_late") : par.dt;
+  fp.dt_max = std::max(dt_early, late_interval * std::max(par.dt, dt_late));
   auto dem = settled_system(b, par, fp.rho_water);
   const std::vector<Vec3> initial = dem->position();
   std::vector<int> layer = dem->tag();
@@ -155,6 +176,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
     while (fluid.time() < t_end - 0.5 * dem->dt()) {
       if (!late && fluid.time() >= late_after) {
         late = true;
+        switch_to_late_step(*dem, dt_late);
         drv.set_dem_steps_per_fluid_step(late_interval);
         log::info("blast: t = {:.0f} ms, coupling interval now up to {} DEM steps",
                   1e3 * fluid.time(), late_interval);
@@ -194,6 +216,10 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   s["coupling_s_per_fluid_step"] = drv.timings().coupling_s / std::max(1LL, drv.fluid_steps());
   s["fluid_s_per_step"] = drv.timings().fluid_s / std::max(1LL, drv.fluid_steps());
   s["dem_s_per_fluid_step"] = drv.timings().dem_s / std::max(1LL, drv.fluid_steps());
+  const auto& sleep = dem->sleep_stats();
+  s["dem_sleeps"] = sleep.sleeps;  // how often a block fell asleep, and why blocks woke
+  s["dem_wakes_by_contact"] = sleep.wakes_by_contact;
+  s["dem_wakes_by_load"] = sleep.wakes_by_load;
   return s;
 }
 

@@ -298,3 +298,38 @@ TEST(DemRolling, SpinDecaysWithTheLeverArmOfEachModel) {
     EXPECT_NEAR(s.angular_velocity()[0].z, expected, 1e-3 * (w0 - expected)) << model;
   }
 }
+
+TEST(DemSystem, HertzContactTimeAndALongerStep) {
+  // A sphere hits a wall at 1 m/s. Without damping the contact lasts the Hertz time
+  // 2.87 (m^2 / (R E*^2 v))^(1/5); hertz_contact_time is the shorter sphere-sphere one
+  // (R* = r/2, m* = m/2: 2^(-1/5) of it). With e = 0.12 a step of t_c / 25 (the blast's late
+  // step resolves its impacts with about that many) gives the rebound of a step of t_c / 400 to
+  // 1 % of the impact speed.
+  const double r = 2.5e-3, e_star = 2.12e10 / (2 * (1 - 0.25 * 0.25));
+  auto impact = [&](double restitution, double steps_per_contact, double* duration) {
+    Params p;
+    p.gravity = {};
+    System s = concrete(p, {restitution, 0.0, 0.0});
+    s.add_wall(Wall::plane("wall", {}, {1, 0, 0}));
+    s.add_clump(s.add_template(Template::sphere("b", r, 2100)), {r + 1e-7, 0, 0}, {}, {-1, 0, 0});
+    const double m = s.mass()[0];
+    const double tc_wall = 2.87 * std::pow(m * m / (r * e_star * e_star * 1.0), 0.2);
+    EXPECT_NEAR(s.hertz_contact_time(1.0) / tc_wall, std::pow(2.0, -0.2), 1e-9);
+    s.set_dt(tc_wall / steps_per_contact);
+    double t_in = -1, t_out = -1;
+    for (int k = 0; k < 4 * steps_per_contact && t_out < 0; ++k) {
+      s.step();
+      const bool touching = s.position()[0].x < r;
+      if (touching && t_in < 0) t_in = s.time();
+      if (!touching && t_in >= 0) t_out = s.time();
+    }
+    if (duration) *duration = (t_out - t_in) / tc_wall;
+    return s.velocity()[0].x;
+  };
+  double ratio = 0;
+  EXPECT_NEAR(impact(1.0, 2000, &ratio), 1.0, 1e-6);  // elastic: all the speed comes back
+  EXPECT_NEAR(ratio, 1.0, 0.01);
+  const double fine = impact(0.12, 400, nullptr), late = impact(0.12, 25, nullptr);
+  EXPECT_NEAR(fine, 0.12, 0.005);
+  EXPECT_NEAR(late, fine, 0.01);
+}

@@ -119,15 +119,22 @@ void add_blast_schema(config::Section& root) {
   auto& d = root.sub("dem", "Block dynamics.");
   d.real("dt", "s").def(1e-6).gt(0).doc(
       "DEM time step (the study's 1e-6 s, 23 % of the Rayleigh time).");
+  d.real("dt_late", "s")
+      .def(2e-6)
+      .ge(0)
+      .doc(
+          "DEM time step from coupling.late_after on, when the impacts are slow: it is taken only "
+          "if it resolves the Hertz impact at the fastest block's speed with 20 steps or more "
+          "(0: keep dem.dt).");
   d.real("skin", "m").def(0.5e-3).gt(0).doc("Verlet skin of the neighbour lists.");
   d.real("sleep_speed", "m/s")
-      .def(0.005)
+      .def(0.001)
       .ge(0)
       .doc(
           "A block whose speed plus rim speed (v + w r) stays below this for sleep_time is frozen "
           "until a "
           "block touching it moves faster, its fluid force changes or a wall switches (0: off; "
-          "half of run.rest_speed by default).");
+          "a tenth of run.rest_speed by default).");
   d.real("sleep_time", "s").def(0.02).ge(0).doc("How long a block must be slow to fall asleep.");
   d.real("sleep_after", "s")
       .def(0.1)
@@ -187,11 +194,11 @@ void add_blast_schema(config::Section& root) {
       .doc(
           "From this time on (the bubble has pulsated and vented) the coupling interval is "
           "late_interval: the fluid step then follows its CFL and bubble-dynamics limits up to "
-          "late_interval x dem.dt.");
+          "late_interval x the DEM step.");
   k.integer("late_interval")
-      .def(500LL)
+      .def(1000LL)
       .ge(1)
-      .doc("DEM steps per fluid step after late_after (5e-4 s at the study's DEM step).");
+      .doc("DEM steps per fluid step after late_after (2 ms at dem.dt_late).");
   k.real("eps_min", "-")
       .def(0.4)
       .gt(0)
@@ -200,7 +207,7 @@ void add_blast_schema(config::Section& root) {
 
   auto& r = root.sub("run", "Run control and output.");
   r.real("end_time", "s")
-      .def(2.5)
+      .def(3.0)
       .gt(0)
       .doc(
           "Longest physical time after detonation; the run stops earlier when every block rests "

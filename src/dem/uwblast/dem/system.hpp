@@ -73,6 +73,14 @@ class System {
   double rayleigh_time() const;
   /// The step: Params::dt, or rayleigh_fraction x rayleigh_time(). Fixed at the first step.
   double dt() const;
+  /// Change the step between two steps (velocity Verlet takes a new step size at a step
+  /// boundary): e.g. a longer step once the impacts are slow. Logs its share of the Rayleigh time.
+  void set_dt(double dt);
+  /// Duration of an undamped Hertz impact at normal speed v, the shortest over the materials and
+  /// sizes in use: 2.87 (m*^2 / (R* E*^2 v))^(1/5) for sphere-sphere (R* = r/2, m* = m/2, the
+  /// smallest clump) and sphere-wall (R* = r, m* = m) contacts. A step resolves an impact with
+  /// t_c / dt steps (20 or more is the usual rule).
+  double hertz_contact_time(double v) const;
   /// Builds the contact lists and the forces of the current state (step() does it when needed;
   /// call it to read energies or contacts before the first step).
   void prepare() {
@@ -108,6 +116,10 @@ class System {
   /// Sleeping (Params::sleep_speed > 0): 1 for a clump that is asleep (frozen, v = w = 0).
   const std::vector<char>& asleep() const { return asleep_; }
   std::size_t num_asleep() const;
+  struct SleepStats {
+    long long sleeps = 0, wakes_by_contact = 0, wakes_by_load = 0;
+  };
+  const SleepStats& sleep_stats() const { return sleep_stats_; }
   void wake_all();
   /// Set a clump's velocities (e.g. a test's initial condition) at the current time; wakes it.
   void set_velocity(int c, Vec3 v, Vec3 angular_velocity);
@@ -176,6 +188,7 @@ class System {
   std::vector<Vec3> f_sleep_, t_sleep_;
   std::vector<int> awake_;  // the clumps to integrate this step, in index order
   std::size_t n_asleep_ = 0;
+  SleepStats sleep_stats_;
   std::vector<std::vector<int>> wake_lists_;  // per thread: sleepers touched by a moving clump
 
   // Spheres (SoA, contiguous per clump).
