@@ -211,7 +211,7 @@ void add_blast_schema(config::Section& root) {
       .gt(0)
       .doc(
           "Longest physical time after detonation; the run stops earlier when every block rests "
-          "(the three shipped shots: 1.7-2.3 s).");
+          "(the three shipped shots: 1.9-2.4 s).");
   r.real("rest_speed", "m/s").def(0.01).gt(0).doc("A block faster than this is moving.");
   r.real("rest_hold", "s")
       .def(0.02)
