@@ -176,7 +176,8 @@ int System::add_wall(Wall w) {
 }
 
 Wall& System::wall(int i) {
-  dirty_ = true;  // the geometry may change: rebuild the wall lists
+  dirty_ = true;  // the geometry may change: rebuild the wall lists and wake the sleepers
+  wake_all();
   return walls_.at(i);
 }
 
@@ -271,11 +272,11 @@ void System::set_dt(double dt) {
 double System::hertz_contact_time(double v) const {
   if (!(v > 0)) return std::numeric_limits<double>::infinity();
   std::vector<char> used_mat(materials_.size(), 0), wall_mat(materials_.size(), 0);
-  double r_min = 1e300, m_min = 1e300;
+  double r_max = 0, m_min = 1e300;  // t_c shrinks with R* and grows with m*
   for (int t : tmpl_) {
     m_min = std::min(m_min, templates_[t].mass);
     for (auto& s : templates_[t].spheres)
-      used_mat[s.material] = 1, r_min = std::min(r_min, s.radius);
+      used_mat[s.material] = 1, r_max = std::max(r_max, s.radius);
   }
   for (auto& w : walls_) wall_mat[w.material] = 1;
   const std::size_t nm = materials_.size();
@@ -291,8 +292,8 @@ double System::hertz_contact_time(double v) const {
   for (std::size_t a = 0; a < nm; ++a) {
     if (!used_mat[a]) continue;
     for (std::size_t b = 0; b < nm; ++b) {
-      if (used_mat[b]) tc = std::min(tc, hertz(e_star(a, b), 0.5 * r_min, 0.5 * m_min));
-      if (wall_mat[b]) tc = std::min(tc, hertz(e_star(a, b), r_min, m_min));
+      if (used_mat[b]) tc = std::min(tc, hertz(e_star(a, b), 0.5 * r_max, 0.5 * m_min));
+      if (wall_mat[b]) tc = std::min(tc, hertz(e_star(a, b), r_max, m_min));
     }
   }
   return tc;
@@ -566,14 +567,15 @@ void System::fail(int bad) const {
 
 void System::step() {
   prepare();
+  // A wall that switches during this step wakes the sleepers before it starts, so that they
+  // take the whole step.
+  bool switched = false;
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    switched |= walls_[w].active(time_ + dt_) != static_cast<bool>(wall_active_[w]);
+  if (switched) wake_all();
   const double m2 = first_half(dt_);
   time_ += dt_;
-  bool switched = false;
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    const char a = walls_[w].active(time_);
-    if (a != wall_active_[w]) switched = true, wall_active_[w] = a;
-  }
-  if (switched) wake_all();
+  for (std::size_t w = 0; w < walls_.size(); ++w) wall_active_[w] = walls_[w].active(time_);
   const double half = 0.5 * params_.skin;
   if (switched || m2 > half * half || max_wall_speed_ * (time_ - wall_build_time_) > half)
     rebuild();

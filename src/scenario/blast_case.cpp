@@ -13,6 +13,7 @@
 #include "uwblast/core/log.hpp"
 #include "uwblast/core/output.hpp"
 #include "uwblast/core/progress.hpp"
+#include "uwblast/dem/fill.hpp"
 #include "uwblast/scenario/blast/output.hpp"
 #include "uwblast/scenario/blast/setup.hpp"
 #include "uwblast/scenario/kinds.hpp"
@@ -53,23 +54,29 @@ std::unique_ptr<dem::System> settled_system(const BlastSetup& b, const dem::Para
   return shot;
 }
 
-// The late DEM step, if it resolves the fastest block's Hertz impact with 20 steps or more.
+// The late DEM step, if it resolves the fastest impact with 20 steps or more. The impact speed
+// is twice the fastest block's surface speed (two blocks meeting head on), and at least 1 m/s
+// (about twice a block's settling speed in water: the impacts still to come).
 void switch_to_late_step(dem::System& dem, double dt_late) {
   if (dt_late == dem.dt()) return;
   double v_max = 0;
-  for (auto& v : dem.velocity()) v_max = std::max(v_max, norm(v));
-  const double steps = dem.hertz_contact_time(v_max) / dt_late;
+  for (std::size_t c = 0; c < dem.num_clumps(); ++c) {
+    const double rim = dem::bounding_radius(dem.templates()[dem.template_of()[c]]);
+    v_max = std::max(v_max, norm(dem.velocity()[c]) + norm(dem.angular_velocity()[c]) * rim);
+  }
+  const double v_impact = std::max(2 * v_max, 1.0);
+  const double steps = dem.hertz_contact_time(v_impact) / dt_late;
   if (steps < 20) {
     log::info(
-        "blast: DEM step stays {:.3g} s: {:.3g} s would resolve the fastest impact ({:.2f} "
-        "m/s) with {:.0f} steps only",
-        dem.dt(), dt_late, v_max, steps);
+        "blast: DEM step stays {:.3g} s: {:.3g} s would resolve an impact at {:.2f} m/s (the "
+        "fastest block's surface moves at {:.2f} m/s) with {:.0f} steps only",
+        dem.dt(), dt_late, v_impact, v_max, steps);
     return;
   }
   log::info(
-      "blast: the fastest block moves at {:.2f} m/s: its Hertz impact takes {:.0f} steps of "
-      "{:.3g} s",
-      v_max, steps, dt_late);
+      "blast: the fastest block's surface moves at {:.2f} m/s: a head-on impact ({:.2f} m/s) "
+      "takes {:.0f} steps of {:.3g} s",
+      v_max, v_impact, steps, dt_late);
   dem.set_dt(dt_late);
 }
 

@@ -124,7 +124,9 @@ void add_blast_schema(config::Section& root) {
       .ge(0)
       .doc(
           "DEM time step from coupling.late_after on, when the impacts are slow: it is taken only "
-          "if it resolves the Hertz impact at the fastest block's speed with 20 steps or more "
+          "if it resolves a head-on Hertz impact at twice the fastest block's surface speed with "
+          "20 "
+          "steps or more "
           "(0: keep dem.dt).");
   d.real("skin", "m").def(0.5e-3).gt(0).doc("Verlet skin of the neighbour lists.");
   d.real("sleep_speed", "m/s")

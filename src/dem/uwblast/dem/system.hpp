@@ -78,8 +78,8 @@ class System {
   void set_dt(double dt);
   /// Duration of an undamped Hertz impact at normal speed v, the shortest over the materials and
   /// sizes in use: 2.87 (m*^2 / (R* E*^2 v))^(1/5) for sphere-sphere (R* = r/2, m* = m/2, the
-  /// smallest clump) and sphere-wall (R* = r, m* = m) contacts. A step resolves an impact with
-  /// t_c / dt steps (20 or more is the usual rule).
+  /// largest sphere and the smallest clump) and sphere-wall (R* = r, m* = m) contacts. A step
+  /// resolves an impact with t_c / dt steps (20 or more is the usual rule).
   double hertz_contact_time(double v) const;
   /// Builds the contact lists and the forces of the current state (step() does it when needed;
   /// call it to read energies or contacts before the first step).

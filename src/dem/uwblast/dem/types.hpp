@@ -123,8 +123,12 @@ struct Params {
   /// with other sleepers are not recomputed (their forces cannot change while neither moves).
   /// It wakes when a clump touching it moves faster than sleep_speed, when its external force
   /// changes by more than wake_force x m |g| (or the torque by that x r_rim) since it fell
-  /// asleep, or when a wall switches on or off. Not allowed with moving walls or extra body
-  /// accelerations (nothing would wake the sleepers they push).
+  /// asleep, or when a wall switches on or off (or is edited through System::wall). Not allowed
+  /// with moving walls or extra body accelerations (nothing would wake the sleepers they push).
+  /// Approximations: a sleeper is an immovable support for neighbours slower than sleep_speed
+  /// (one whose support creeps away slower than that hovers until something else wakes it), and
+  /// a woken clump starts from rest with the contact force it had when it fell asleep (its new
+  /// contacts act from the next step).
   double sleep_speed = 0;    // m/s
   double sleep_time = 0.02;  // s
   double sleep_after = 0;    // s
