@@ -158,7 +158,6 @@ bool System::load_changed(int c) const {
 }
 
 void System::compute_forces() {
-  list_awake();
   const auto& m = params_.model;
   if (m.normal != "hertz" || m.tangential != "mindlin")
     throw Error(fmt::format(

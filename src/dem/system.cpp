@@ -10,6 +10,7 @@
 
 #include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
+#include "uwblast/dem/fill.hpp"
 #include "walls.hpp"
 
 namespace uwb::dem {
@@ -148,9 +149,7 @@ int System::add_clump(int ti, Vec3 x, Quat q, Vec3 v, Vec3 w, int tag) {
   motion_.push_back(0);
   f_sleep_.push_back({});
   t_sleep_.push_back({});
-  double rim = 0;
-  for (auto& s : t.spheres) rim = std::max(rim, norm(s.offset) + s.radius);
-  rim_.push_back(rim);
+  rim_.push_back(bounding_radius(t));
   for (auto& s : t.spheres) {
     sph_clump_.push_back(c);
     sph_mat_.push_back(s.material);
@@ -382,6 +381,7 @@ void System::initialize() {
   rebuild();
   const double dt_save = dt_;
   dt_ = 0;  // forces at the start without adding a step of tangential displacement
+  list_awake();
   compute_forces();
   dt_ = dt_save;
   update_omega();
@@ -407,7 +407,6 @@ double System::first_half(double h) {
   const Vec3 g = params_.gravity;
   const bool extra = !body_accels_.empty();
   double m2 = 0;  // a max is exact in any order
-  list_awake();
   const int na = static_cast<int>(awake_.size());
 #pragma omp parallel for schedule(static) reduction(max : m2) if (na > 512)
   for (int a = 0; a < na; ++a) {
@@ -573,6 +572,7 @@ void System::step() {
   for (std::size_t w = 0; w < walls_.size(); ++w)
     switched |= walls_[w].active(time_ + dt_) != static_cast<bool>(wall_active_[w]);
   if (switched) wake_all();
+  list_awake();  // the clumps this step integrates
   const double m2 = first_half(dt_);
   time_ += dt_;
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_active_[w] = walls_[w].active(time_);
