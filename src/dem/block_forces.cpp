@@ -63,8 +63,6 @@ void System::block_sums() {
   const int nm = static_cast<int>(materials_.size());
   const double dt = dt_, t = time_;
   const int na = static_cast<int>(sleep_.awake.size());
-  const std::size_t nk = walls_.skins.size();
-  walls_.clear_skin_load(nk > 0 ? num_clumps() : 0);
   shape::Manifold m;
   block_law::NextSprings next;
 #pragma omp parallel for schedule(static) if (na > 64) firstprivate(m, next)
@@ -93,8 +91,6 @@ void System::block_sums() {
       fc += f;
       tc += t_block;
       power += dot(f, wv);
-      if (const int s = walls_.skin_of[sl.wall]; s >= 0)
-        walls_.skin_load[c * nk + s] += dot(f, sl.normal);
     }
     cl_.f_contact[c] = fc;
     cl_.t_contact[c] = tc;

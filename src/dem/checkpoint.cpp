@@ -31,7 +31,6 @@ void WallSet::save(checkpoint::Writer& w, const std::string& p) const {
   put_field(w, p + "move_from", walls, &Wall::move_from);
   put_field(w, p + "t_on", walls, &Wall::t_on);
   put_field(w, p + "t_off", walls, &Wall::t_off);
-  put_field(w, p + "break_force", walls, &Wall::break_force);
   w.put(p + "slots/kind", slot_kind);
   put_field(w, p + "slots/wall", slots, &WallSlot::wall);
   put_field(w, p + "slots/point", slots, &WallSlot::point);
@@ -64,8 +63,6 @@ void WallSet::load(const checkpoint::Reader& r, const std::string& p, bool prepa
   get_field(r, p + "move_from", walls, &Wall::move_from);
   get_field(r, p + "t_on", walls, &Wall::t_on);
   get_field(r, p + "t_off", walls, &Wall::t_off);
-  get_field(r, p + "break_force", walls, &Wall::break_force);
-  index_skins();
   r.get(p + "slots/kind", slot_kind);  // a box seen from inside has 6 slots: any count
   slots.assign(slot_kind.size(), {});
   for (std::size_t k = 0; k < slots.size(); ++k)
@@ -158,6 +155,7 @@ void System::save(checkpoint::Writer& w, const std::string& p) const {
   sleep_.save(w, p + "sleep/");
   contacts_.save(w, p + "contacts/");
   if (blocks_.size() > 0) blocks_.save(w, p + "blocks/");
+  if (bonds_.size() > 0) bonds_.save(w, p + "bonds/");
 }
 
 void System::load(const checkpoint::Reader& r, const std::string& p) {
@@ -172,6 +170,7 @@ void System::load(const checkpoint::Reader& r, const std::string& p) {
     blocks_.load(r, p + "blocks/", walls_.slots.size(), prepared);
     blocks_.update_boxes(cl_);  // the poses follow from the clumps
   }
+  if (bonds_.size() > 0) bonds_.load(r, p + "bonds/");
   time_ = r.real(p + "time");
   steps_ = r.integer(p + "steps");
   rebuilds_ = r.integer(p + "rebuilds");

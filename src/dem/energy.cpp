@@ -61,7 +61,7 @@ Energies System::energies() const {
           }
       },
       laws_->normal, laws_->tangential);
-  e.elastic += block_elastic_energy();
+  e.elastic += block_elastic_energy() + bond_elastic_energy();
   e.work_in = work_in_;
   e.dissipated = work_in_ - (e.total() - energy0_);
   return e;

@@ -94,8 +94,6 @@ void System::clump_sums() {
   const PairList& pl = contacts_.pairs;
   WallContacts& wc = contacts_.walls;
   const int na = static_cast<int>(sleep_.awake.size());
-  const std::size_t nk = walls_.skins.size();
-  walls_.clear_skin_load(nk > 0 ? num_clumps() : 0);
 #pragma omp parallel for schedule(static) if (na > 64)
   for (int a = 0; a < na; ++a) {
     const int c = sleep_.awake[a];
@@ -134,8 +132,6 @@ void System::clump_sums() {
         f += fw;
         tq += cross(-1.0 * l, fw) + tr;
         power += dot(fw, wv);
-        if (const int k = walls_.skin_of[sl.wall]; k >= 0)
-          walls_.skin_load[c * nk + k] += dot(fw, nw);
       }
       fc += f;
       tc += cross(sp_.arm[s], f) + tq;
@@ -179,6 +175,7 @@ void System::compute_forces() {
       },
       laws_->normal, laws_->tangential, laws_->rolling);
   compute_block_forces();
+  if (bonds_.size() > 0) bond_forces();
   wake_requests();
 }
 

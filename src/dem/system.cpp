@@ -254,7 +254,6 @@ void System::step() {
       walls_.max_speed * (time_ - walls_.build_time) > half)
     rebuild();
   compute_forces();
-  if (!walls_.skins.empty()) walls_.break_skins(time_);  // off from the next step on
   const int bad = second_half(dt_);
   ++steps_;
   if (bad >= 0) fail(bad);

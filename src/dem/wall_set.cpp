@@ -13,10 +13,6 @@ namespace uwb::dem {
 int WallSet::add(Wall w, int num_materials) {
   if (w.material < 0 || w.material >= num_materials)
     throw Error(fmt::format("DEM wall '{}': unknown material {}", w.name, w.material));
-  if (!(w.break_force > 0))
-    throw Error(fmt::format("DEM wall '{}': break force {} N must be > 0", w.name, w.break_force));
-  if (w.break_force < std::numeric_limits<double>::infinity() && w.shape != WallShape::Plane)
-    throw Error(fmt::format("DEM wall '{}': only a plane can be a skin (break force)", w.name));
   if (w.shape == WallShape::Cylinder && !(w.radius > 0 && w.length > 0))
     throw Error(fmt::format("DEM wall '{}': a cylinder needs radius > 0 and length > 0", w.name));
   walls.push_back(std::move(w));
@@ -26,7 +22,6 @@ int WallSet::add(Wall w, int num_materials) {
 void WallSet::build_slots() {
   slots.clear();
   max_speed = 0;
-  index_skins();
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const Wall& wl = walls[w];
     max_speed = std::max(max_speed, norm(wl.velocity));
@@ -52,40 +47,6 @@ void WallSet::build_slots() {
       slots.push_back(s);
     }
   }
-}
-
-void WallSet::index_skins() {
-  skin_of.assign(walls.size(), -1);
-  skins.clear();
-  for (std::size_t w = 0; w < walls.size(); ++w)
-    if (walls[w].break_force < std::numeric_limits<double>::infinity()) {
-      skin_of[w] = static_cast<int>(skins.size());
-      skins.push_back(static_cast<int>(w));
-    }
-}
-
-void WallSet::clear_skin_load(std::size_t n) {
-  skin_load.assign(n * skins.size(), 0.0);
-}
-
-int WallSet::break_skins(double t) {
-  const std::size_t nk = skins.size();
-  int broke = 0;
-  for (std::size_t k = 0; k < nk; ++k) {
-    Wall& w = walls[skins[k]];
-    if (!w.active(t)) continue;
-    if (load(skins[k]) > w.break_force) w.t_off = t, ++broke;
-  }
-  return broke;
-}
-
-double WallSet::load(int w) const {
-  const int k = w >= 0 && std::size_t(w) < skin_of.size() ? skin_of[w] : -1;
-  if (k < 0) return 0;
-  const std::size_t nk = skins.size();
-  double sum = 0;
-  for (std::size_t c = 0; c < skin_load.size() / nk; ++c) sum += skin_load[c * nk + k];
-  return sum;
 }
 
 void WallSet::set_active(double t) {

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <set>
 
@@ -42,13 +43,19 @@ void set_buoyancy(dem::System& s, double rho_water, const Vec3& g, double water_
 // The shot's DEM system: the walls and blocks of the settled stack, plaster gone (t_off = 0),
 // blocks at rest at the settled positions.
 std::unique_ptr<dem::System> shot_system(const BlastSetup& b, const dem::Params& par,
-                                         const std::vector<Vec3>& x, const std::vector<Quat>& q) {
+                                         const std::vector<Vec3>& x, const std::vector<Quat>& q,
+                                         std::vector<PlasterFace>& skin) {
   auto shot = std::make_unique<dem::System>(par);
   build_dem(*shot, b, 0.0);  // plaster released at t = 0
   if (x.size() != shot->num_clumps() || q.size() != x.size())
     throw Error(fmt::format("blast: the settled stack has {} blocks, the case {}", x.size(),
                             shot->num_clumps()));
   for (std::size_t c = 0; c < x.size(); ++c) shot->set_position(int(c), x[c], q[c]);
+  // The skin's bonds start unstressed on the settled stack; they damp as the blocks' contacts
+  // do (the damping ratio of the restitution coefficient e).
+  const double ln_e = std::log(b.block.interaction.restitution);
+  const double zeta = -ln_e / std::sqrt(M_PI * M_PI + ln_e * ln_e);
+  skin = add_plaster_bonds(*shot, b.geom, b.geom.block_centres(), b.plaster, zeta);
   return shot;
 }
 
@@ -231,6 +238,28 @@ void shoot_to_rest(ShotState& st, const ShotPlan& p, const DemSanity& sanity, Ch
   prog.finish(fluid.time(), drv.fluid_steps());
 }
 
+// The skin: its bonds per face, the share broken and when the first broke (0 without a skin:
+// released at detonation; null while none broke).
+void add_plaster_summary(nlohmann::json& s, const dem::BondSet& bonds,
+                         const std::vector<PlasterFace>& faces) {
+  for (const auto& [face, name] :
+       {std::pair{PlasterFace::front, "front"}, std::pair{PlasterFace::top, "top"}}) {
+    std::size_t n = 0, broken = 0;
+    double first = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      if (faces[k] != face) continue;
+      ++n;
+      if (bonds.broken[k]) ++broken, first = std::min(first, bonds.t_break[k]);
+    }
+    const std::string key = std::string("plaster_") + name;
+    s[key + "_bonds"] = n;
+    s[key + "_broken_fraction"] = n > 0 ? double(broken) / n : 1.0;
+    s[key + "_break_ms"] = n == 0                 ? nlohmann::json(0.0)
+                           : std::isfinite(first) ? nlohmann::json(first * 1e3)
+                                                  : nlohmann::json(nullptr);
+  }
+}
+
 // The run's cost and DEM statistics for summary.json.
 void add_cost(nlohmann::json& s, const CoupledDriver& drv, const dem::System& dem) {
   const double n = double(std::max(1LL, drv.fluid_steps()));
@@ -264,7 +293,8 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   Checkpointer ckpt(c.sub("run"), ctx);
   const auto settled = settle_stack(b, p.dem, p.fluid.rho_water, ckpt);
   if (!settled) return {{"stopped_in", "settle"}};
-  auto dem = shot_system(b, p.dem, settled->first, settled->second);
+  std::vector<PlasterFace> skin;
+  auto dem = shot_system(b, p.dem, settled->first, settled->second, skin);
   const std::vector<Vec3> initial = dem->position();
   const uwb::Grid grid = build_grid(b);
   ChargeLoad::add_region(b, p.fluid);
@@ -292,10 +322,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   nlohmann::json s = rec.finish(drv, *dem, fluid);
   if (!measured.empty()) s["comparison"] = analysis::to_json(measured);
   s.update(charge.summary(b.charge_mass, b.eta, fluid.charge_heat_released()));
-  // When each plaster face went: 0 without a skin (released at detonation), null if it held.
-  for (const auto& w : dem->walls())
-    if (w.name == "plaster_front" || w.name == "plaster_top")
-      s[w.name + "_break_ms"] = std::isfinite(w.t_off) ? nlohmann::json(w.t_off * 1e3) : nullptr;
+  add_plaster_summary(s, dem->bonds(), skin);
   s["cells"] = grid.cells();
   s["end_time_s"] = fluid.time();
   add_cost(s, drv, *dem);

@@ -1,7 +1,7 @@
 # Unit tests of the DEM library (src/dem) and a reader test of its ParaView output.
 add_executable(uwblast_dem_tests test_dem.cpp test_dem_io.cpp test_sleep.cpp test_block_shape.cpp
                                  test_contact_detection.cpp test_dem_checkpoint.cpp
-                                 test_blocks.cpp)
+                                 test_blocks.cpp test_bonds.cpp)
 target_link_libraries(uwblast_dem_tests PRIVATE uwblast_dem GTest::gtest_main OpenMP::OpenMP_CXX)
 gtest_discover_tests(uwblast_dem_tests DISCOVERY_TIMEOUT 60)
 # The slow verification case (not in `validate --fast`): the 1331-block stack at rest.

@@ -130,35 +130,6 @@ TEST(DemWalls, PlaneStopsAFallingSphereAndSwitchesOff) {
   EXPECT_LT(s.velocity()[0].z, -0.04);
 }
 
-// A skin (Wall::break_force) carries what rests on it, and breaks at once when the load
-// exceeds its strength: the sphere then falls to the floor below.
-TEST(DemWalls, SkinHoldsBelowItsStrengthAndBreaksAbove) {
-  Params p;
-  p.dt = 1e-6;
-  System s = concrete(p);
-  const int tmpl = s.add_template(Template::sphere("b", 2.5e-3, 2100));
-  s.add_clump(tmpl, {0, 0, 2.5e-3});
-  const double weight = s.mass()[0] * 9.81;
-  Wall skin = Wall::plane("skin", {}, {0, 0, 1});
-  skin.break_force = 5 * weight;  // a sudden push overshoots to up to twice its static load
-  const int k = s.add_wall(skin);
-  s.add_wall(Wall::plane("floor", {0, 0, -0.01}, {0, 0, 1}));
-  s.advance(15000);
-  EXPECT_NEAR(s.skin_load(k), weight, 1e-3 * weight);  // at rest: its weight
-  EXPECT_TRUE(std::isinf(s.walls()[k].t_off));
-  s.external_force()[0] = {0, 0, -1.5 * weight};  // 2.5 weights (4 at the overshoot): it holds
-  s.advance(5000);
-  EXPECT_NEAR(s.skin_load(k), 2.5 * weight, 1e-3 * weight);
-  EXPECT_TRUE(std::isinf(s.walls()[k].t_off));
-  const double t_push = s.time();
-  s.external_force()[0] = {0, 0, -5 * weight};  // 6 weights: it breaks
-  s.advance(30000);                             // 10 mm at 6 g: 18 ms
-  EXPECT_GT(s.walls()[k].t_off, t_push);
-  EXPECT_LT(s.walls()[k].t_off, t_push + 1e-4);          // within a few contact times
-  EXPECT_NEAR(s.position()[0].z, -0.01 + 2.5e-3, 1e-5);  // on the floor below
-  EXPECT_EQ(s.skin_load(k), 0.0);
-}
-
 TEST(DemWalls, MovingPlanePushesASphere) {
   Params p;
   p.gravity = {};

@@ -55,13 +55,17 @@ void bench_keys(config::Section& root) {
       .le(0.02)
       .doc(
           "Plaster skin on the front and top faces: its thickness t. 0: released at detonation "
-          "(the study's model); > 0: each face holds until the blocks' normal force on it "
-          "exceeds the strength of a clamped square plate, sigma t^2 / 0.3078 (docs/theory.md, "
-          "\"Plaster skin\").");
+          "(the study's model); > 0: a bonded layer, a strip of section t x block_size across "
+          "each joint of the face blocks and from each edge block to the bench, breaking at "
+          "sigma t block_size (docs/theory.md, \"Plaster skin\").");
   g.real("plaster_tensile_strength", "Pa")
       .def(2.0e6)
       .gt(0)
-      .doc("Tensile (flexural) strength sigma of the set gypsum plaster (1-3 MPa).");
+      .doc("Tensile strength sigma of the set gypsum plaster, wet (1-3 MPa).");
+  g.real("plaster_youngs_modulus", "Pa")
+      .def(5.0e9)
+      .gt(0)
+      .doc("Young's modulus E of the set gypsum plaster (2-10 GPa): a strip's stiffness E t.");
   g.real("block_size", "m").def(0.01).gt(0).doc("Block edge length.");
   g.integer("blocks_per_edge")
       .def(11LL)

@@ -26,12 +26,8 @@ BlastSetup BlastSetup::from(const config::Table& t) {
   G.stemming_length = g.real("stemming_length");
   G.charge_radius = g.real("charge_radius");
   G.cut_hole = g.boolean("cut_hole");
-  // A clamped square plate under a uniform load q breaks at the middle of its edges, where
-  // sigma = 6 M / t^2 with M = 0.0513 q a^2 (Timoshenko & Woinowsky-Krieger, Theory of Plates
-  // and Shells, 1959, table 35): its total load q a^2 at failure is sigma t^2 / 0.3078.
-  const double t_plaster = g.real("plaster_thickness");
-  if (t_plaster > 0)
-    b.plaster_break_force = g.real("plaster_tensile_strength") * t_plaster * t_plaster / 0.3078;
+  b.plaster = {g.real("plaster_thickness"), g.real("plaster_tensile_strength"),
+               g.real("plaster_youngs_modulus")};
   G.block_size = g.real("block_size");
   G.blocks_per_edge = int(g.integer("blocks_per_edge"));
   if (G.blocks_per_edge * G.block_size > std::min({G.cavity.x, G.cavity.y, G.cavity.z}) + 1e-9)
@@ -109,11 +105,6 @@ void build_dem(dem::System& s, const BlastSetup& b, double release_time) {
   auto front = dem::Wall::plane("plaster_front", {C.hi.x, 0, 0}, {-1, 0, 0}, m_bench);
   auto top = dem::Wall::plane("plaster_top", {0, 0, C.hi.z}, {0, 0, -1}, m_bench);
   front.t_off = top.t_off = release_time;
-  // In the shot (released at t = 0), a plaster of some strength stands until it breaks.
-  if (release_time <= 0 && b.plaster_break_force < std::numeric_limits<double>::infinity()) {
-    front.t_off = top.t_off = std::numeric_limits<double>::infinity();
-    front.break_force = top.break_force = b.plaster_break_force;
-  }
   s.add_wall(front);
   s.add_wall(top);
   if (g.cut_hole) {

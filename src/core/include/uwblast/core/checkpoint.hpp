@@ -22,7 +22,7 @@
 namespace uwb::checkpoint {
 
 /// Bumped whenever a library changes what it saves; a reader refuses other versions.
-inline constexpr long long kFormatVersion = 2;  // 2: the fluid saves the burn's gas mass
+inline constexpr long long kFormatVersion = 3;  // 2: the burn's gas mass; 3: the DEM's bonds
 
 class Writer {
  public:

@@ -22,6 +22,7 @@
 //  - Blocks (templates with a BoxShape) have no spheres; their contacts are the manifolds of
 //    uwblast/dem/block_shape.hpp with the law of docs/theory.md (BlockContacts). A system holds
 //    sphere clumps or blocks, not both (their mutual contact is not modelled: an error).
+//  - Bonds (BondSet): breakable springs between clumps or to the world, e.g. a plaster skin.
 //  - Deterministic: the force loop writes per-pair results, sums them per sphere and per clump
 //    in a fixed order, so a run is bit-identical for any OpenMP thread count.
 #include <memory>
@@ -29,6 +30,7 @@
 #include <vector>
 
 #include "uwblast/dem/block_contacts.hpp"
+#include "uwblast/dem/bond_set.hpp"
 #include "uwblast/dem/clump_state.hpp"
 #include "uwblast/dem/contact_list.hpp"
 #include "uwblast/dem/material_table.hpp"
@@ -66,8 +68,11 @@ class System {
   int add_wall(Wall w);
   Wall& wall(int i);  // e.g. change t_off or the velocity; takes effect at the next step
   const std::vector<Wall>& walls() const { return walls_.walls; }
-  double skin_load(int wall) const { return walls_.load(wall); }  // N, last step (a skin's)
   void add_body_acceleration(BodyAcceleration a) { body_accels_.push_back(a); }
+  /// A bond (BondSet) from clump a to clump b (b < 0: to the world) at world point `at`, where
+  /// both its anchors are now: it starts unstressed. Add it once the clumps are placed.
+  int add_bond(int a, int b, Vec3 at, BondLaw law);
+  const BondSet& bonds() const { return bonds_; }
 
   /// Rayleigh time of the smallest sphere: pi R sqrt(rho/G) / (0.1631 nu + 0.8766), with rho
   /// the template density (mass / volume); min over the templates in use.
@@ -163,6 +168,8 @@ class System {
   template <class Law>
   void block_sums();
   double block_elastic_energy() const;
+  void bond_forces();
+  double bond_elastic_energy() const;
   std::size_t num_block_contacts() const;
   double first_half(double h);
   int second_half(double h);
@@ -191,6 +198,7 @@ class System {
   SleepState sleep_;
   ContactList contacts_;
   BlockContacts blocks_;
+  BondSet bonds_;
 
   double work_in_ = 0;
   double energy0_ = 0;  // kinetic + potential + elastic at the start

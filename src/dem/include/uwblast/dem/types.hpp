@@ -107,9 +107,6 @@ struct Wall {
       0;  // s, when the motion starts (e.g. the repose cylinder lifts after settling)
   double t_on = -std::numeric_limits<double>::infinity();
   double t_off = std::numeric_limits<double>::infinity();
-  // A skin (e.g. the bench's plaster): once the blocks' normal force on it exceeds this (N), it
-  // breaks at once (t_off = the time). Infinite: it never breaks.
-  double break_force = std::numeric_limits<double>::infinity();
 
   static Wall plane(std::string name, Vec3 point, Vec3 normal, int material = 0);
   static Wall box(std::string name, Vec3 lo, Vec3 hi, bool inside, int material = 0);

@@ -8,6 +8,7 @@
 #include "uwblast/dem/system.hpp"
 #include "uwblast/fluid/solver.hpp"
 #include "uwblast/scenario/blast/bench.hpp"
+#include "uwblast/scenario/blast/plaster.hpp"
 #include "uwblast/scenario/blast/charge.hpp"
 #include "uwblast/scenario/blast/charge_model.hpp"
 #include "uwblast/scenario/case_check.hpp"
@@ -39,14 +40,15 @@ struct BlastSetup {
   GridSpec grid;
   fluid::FluidParams fluid;     // [fluid], before the bench's obstacles and the charge
   bool stemming_solid = false;  // bench.stemming_solid
-  double plaster_break_force = std::numeric_limits<double>::infinity();  // N, per face
+  PlasterSkin plaster;          // bench.plaster_*
   double settle_time = 0;       // dem.settle_time
   double rest_speed = 0;        // run.rest_speed
   static BlastSetup from(const config::Table& t);
 };
 
-/// Tank, bench walls (bench minus cavity, as solid boxes), plaster (front and top planes,
-/// released at `release_time`) and the block stack; block tags are their initial layers.
+/// Tank, bench walls (bench minus cavity, as solid boxes), the plaster's retaining planes (front
+/// and top, released at `release_time`; a skin of strength is bonds, add_plaster_bonds) and the
+/// block stack; block tags are their initial layers.
 void build_dem(dem::System& s, const BlastSetup& b, double release_time);
 
 /// Rectilinear tank grid: coarse cells, refined box around the charge.

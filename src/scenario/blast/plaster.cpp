@@ -1,0 +1,75 @@
+#include "uwblast/scenario/blast/plaster.hpp"
+
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace uwb::scenario::blast {
+
+std::vector<PlasterFace> add_plaster_bonds(dem::System& s, const BenchGeometry& g,
+                                           const std::vector<Vec3>& initial,
+                                           const PlasterSkin& skin, double zeta) {
+  std::vector<PlasterFace> faces;
+  if (!(skin.thickness > 0)) return faces;
+  const double a = g.block_size, k = skin.stiffness(), f_break = skin.break_force(a);
+  const int n = g.blocks_per_edge;
+  // The lattice index of each block from its initial centre (the stack fills the lattice from
+  // its lowest corner; a cut hole leaves gaps).
+  Vec3 lo{1e300, 1e300, 1e300};
+  for (const Vec3& p : initial)
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+  std::map<std::tuple<int, int, int>, int> at;
+  for (std::size_t c = 0; c < initial.size(); ++c) {
+    const Vec3 d = (1 / a) * (initial[c] - lo);
+    at[{int(std::lround(d.x)), int(std::lround(d.y)), int(std::lround(d.z))}] = int(c);
+  }
+  auto clump = [&](int i, int j, int l) {
+    auto it = at.find({i, j, l});
+    return it == at.end() ? -1 : it->second;
+  };
+  // The centre of clump c's outer face (outward along `out` in its own frame, which is the
+  // world's at the lattice placement).
+  auto face_centre = [&](int c, const Vec3& out) {
+    return s.position()[c] + rotate(s.orientation()[c], 0.5 * a * out);
+  };
+  auto bond = [&](int c, int other, const Vec3& at_point, PlasterFace face) {
+    const double m =
+        other < 0 ? s.mass()[c] : s.mass()[c] * s.mass()[other] / (s.mass()[c] + s.mass()[other]);
+    s.add_bond(c, other, at_point, {k, 2 * zeta * std::sqrt(k * m), f_break});
+    faces.push_back(face);
+  };
+  // One face: blocks with index `fixed` = n - 1 on axis `normal`, the other two axes u and v.
+  auto skin_face = [&](int normal, PlasterFace face, const std::array<Vec3, 4>& edge_dirs) {
+    Vec3 out{};
+    out[normal] = 1;
+    const int u = (normal + 1) % 3, v = (normal + 2) % 3;
+    auto index = [&](int iu, int iv) {
+      int ijk[3];
+      ijk[normal] = n - 1, ijk[u] = iu, ijk[v] = iv;
+      return clump(ijk[0], ijk[1], ijk[2]);
+    };
+    for (int iv = 0; iv < n; ++iv)
+      for (int iu = 0; iu < n; ++iu) {
+        const int c = index(iu, iv);
+        if (c < 0) continue;
+        const Vec3 fc = face_centre(c, out);
+        for (int dir = 0; dir < 2; ++dir) {  // the neighbours at +u and +v
+          const int o = dir == 0 ? index(iu + 1, iv) : index(iu, iv + 1);
+          if (o >= 0) bond(c, o, 0.5 * (fc + face_centre(o, out)), face);
+        }
+        // Edge blocks to the bench: -u, +u, -v, +v, where edge_dirs says (zero: a free edge).
+        const int edge[4] = {iu == 0, iu == n - 1, iv == 0, iv == n - 1};
+        for (int e = 0; e < 4; ++e)
+          if (edge[e] && norm(edge_dirs[e]) > 0) bond(c, -1, fc + 0.5 * a * edge_dirs[e], face);
+      }
+  };
+  // Front face (x): u = y (the side plates at both ends), v = z (the concrete below; the top
+  // edge turns into the top face's skin).
+  skin_face(0, PlasterFace::front, {Vec3{0, -1, 0}, Vec3{0, 1, 0}, Vec3{0, 0, -1}, Vec3{}});
+  // Top face (z): u = x (the back plate at the low end; the front edge turns into the front
+  // face's skin), v = y (the side plates).
+  skin_face(2, PlasterFace::top, {Vec3{-1, 0, 0}, Vec3{}, Vec3{0, -1, 0}, Vec3{0, 1, 0}});
+  return faces;
+}
+
+}  // namespace uwb::scenario::blast
