@@ -138,6 +138,25 @@ TEST(Bench, DefaultGeometryIsTheStudys) {
   EXPECT_NEAR(g.charge_region_volume(), M_PI * 0.015 * 0.015 * 0.04, 1e-15);
 }
 
+// The stemming plug fills the cut hole, whatever the charge region's radius: no block of the cut
+// stack overlaps it (a 70 mm plug of the 35 mm region did, and the shot blew up at its 6th step).
+TEST(Bench, StemmingPlugFillsTheCutHoleOnly) {
+  BenchGeometry g;
+  g.cut_hole = true;
+  for (double r : {0.005, 0.015, 0.035}) {
+    g.charge_radius = r;
+    const Box st = g.stemming();
+    EXPECT_NEAR(st.hi.x - st.lo.x, g.block_size, 1e-12);
+    EXPECT_NEAR(st.hi.y - st.lo.y, g.block_size, 1e-12);
+    for (const Vec3& p : g.block_centres()) {
+      const double h = 0.5 * g.block_size - 1e-9;  // the block's half-edge
+      const bool overlaps = p.x + h > st.lo.x && p.x - h < st.hi.x && p.y + h > st.lo.y &&
+                            p.y - h < st.hi.y && p.z + h > st.lo.z && p.z - h < st.hi.z;
+      ASSERT_FALSE(overlaps) << "block at " << p.x << ", " << p.y << ", " << p.z << ", r " << r;
+    }
+  }
+}
+
 TEST(Pile, Statistics) {
   EXPECT_DOUBLE_EQ(analysis::percentile({1, 2, 3, 4, 5}, 50), 3);
   EXPECT_DOUBLE_EQ(analysis::percentile({0, 10}, 90), 9);

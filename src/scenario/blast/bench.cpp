@@ -22,10 +22,12 @@ Vec3 BenchGeometry::hole_axis() const {
   return {bench_front - burden, 0.5 * tank.y, bench_height - cavity.z};
 }
 
+// The plug fills the hole that cut_hole opens: one block column on the axis (the charge's
+// energy-equivalent region, charge_radius, is wider and overlaps the blocks around it).
 Box BenchGeometry::stemming() const {
   const Vec3 a = hole_axis();
-  return {{a.x - charge_radius, a.y - charge_radius, bench_height - stemming_length},
-          {a.x + charge_radius, a.y + charge_radius, bench_height}};
+  const double h = 0.5 * block_size;
+  return {{a.x - h, a.y - h, bench_height - stemming_length}, {a.x + h, a.y + h, bench_height}};
 }
 
 Box BenchGeometry::charge_region_bounds() const {

@@ -63,25 +63,30 @@ ChargeLoad ChargeLoad::place(const BlastSetup& b, cfddem::CoupledDriver& drv,
   q.pressure = start.pressure, q.state.energy = start.energy;
   q.heat_to_come = start.heat_to_come;
   q.temperature = q.pressure / (start.density * q.state.gas_constant);
+  // The Vieille burn does not use eta (its products bring their own energy): not in its line.
+  const std::string eta =
+      b.charge_model == "vieille" ? std::string() : fmt::format(", eta {:.3f}", b.eta);
   log::info(
-      "blast: charge {:.2f} g, eta {:.3f} ({}): E = {:.0f} J in {:.3g} cm^3 of pores ({:.3g} cm^3 "
+      "blast: charge {:.2f} g{} ({}): E = {:.0f} J in {:.3g} cm^3 of pores ({:.3g} cm^3 "
       "region, {} cells): p0 = {:.3g} MPa, T0 = {:.0f} K{}",
-      b.charge_mass * 1e3, b.eta, b.charge_model, q.state.energy, q.pore_volume * 1e6,
+      b.charge_mass * 1e3, eta, b.charge_model, q.state.energy, q.pore_volume * 1e6,
       q.region_volume * 1e6, q.cells, q.pressure * 1e-6, q.temperature, start.description);
   return q;
 }
 
 nlohmann::json ChargeLoad::summary(double charge_mass, double eta, double heat_released) const {
-  return {{"charge_model", model},
-          {"charge_energy_J", state.energy},
-          {"charge_pressure_Pa", pressure},
-          {"charge_temperature_K", temperature},
-          {"charge_burn_time_s", burn_time},
-          {"charge_heat_released_J", heat_released},
-          {"charge_burnt_fraction", heat_to_come > 0 ? heat_released / heat_to_come : 1.0},
-          {"charge_pore_volume_m3", pore_volume},
-          {"charge_mass_g", charge_mass * 1e3},
-          {"eta", eta}};
+  nlohmann::json s = {
+      {"charge_model", model},
+      {"charge_energy_J", state.energy},
+      {"charge_pressure_Pa", pressure},
+      {"charge_temperature_K", temperature},
+      {"charge_burn_time_s", burn_time},
+      {"charge_heat_released_J", heat_released},
+      {"charge_burnt_fraction", heat_to_come > 0 ? heat_released / heat_to_come : 1.0},
+      {"charge_pore_volume_m3", pore_volume},
+      {"charge_mass_g", charge_mass * 1e3}};
+  if (model != "vieille") s["eta"] = eta;  // the Vieille burn's products bring their own energy
+  return s;
 }
 
 }  // namespace uwb::scenario::blast

@@ -111,6 +111,16 @@ void BlastRecorder::write_vtk(const cfddem::CoupledDriver& drv, const dem::Syste
   std::vector<std::int32_t> id(dem.num_clumps());
   for (std::size_t i = 0; i < id.size(); ++i) id[i] = std::int32_t(i);
   f.push_back(vtk::Field::ints("block_id", id));
+  if (const dem::BondSet& bonds = dem.bonds(); bonds.size() > 0) {
+    // The skin's intact bonds per block: where the plaster has cracked, in ParaView.
+    std::vector<std::int32_t> intact(dem.num_clumps(), 0);
+    for (std::size_t k = 0; k < bonds.size(); ++k) {
+      if (bonds.broken[k]) continue;
+      ++intact[bonds.a[k]];
+      if (bonds.b[k] >= 0) ++intact[bonds.b[k]];
+    }
+    f.push_back(vtk::Field::ints("plaster_bonds_intact", intact));
+  }
   const std::string bn = fmt::format("blocks_{:05}.vtu", vtk_frame_);
   vtk::write_points(dir_ / "vtk" / bn, dem.position(), f);
   blocks_pvd_.add(t, bn);

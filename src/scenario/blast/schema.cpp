@@ -48,7 +48,8 @@ void bench_keys(config::Section& root) {
       .def(false)
       .doc(
           "Remove the column of blocks on the hole axis (else they overlap the charge, as in the "
-          "study).");
+          "study); the stemming plug is then that column above the charge (a DEM box, and with "
+          "stemming_solid blocked fluid cells).");
   g.real("plaster_thickness", "m")
       .def(0.0)
       .ge(0)

@@ -32,7 +32,7 @@ struct BenchGeometry {
   Box bench() const;
   Box cavity_box() const;
   Vec3 hole_axis() const;  // (x, y) of the axis, z of the cavity floor
-  Box stemming() const;    // the stemming column (square prism of the hole's diameter)
+  Box stemming() const;    // the stemming plug: the block column on the axis, above the charge
   Box charge_region_bounds() const;
   double charge_region_volume() const;  // cylinder: pi r^2 (cavity floor .. stemming bottom)
   /// Block centres of the neat stack (lattice fill of the cavity), bottom layer first.
