@@ -106,7 +106,7 @@ TEST(Charge, InstantModelPutsTheWholeEnergyInTheGas) {
   const double gamma = b.explosive.gamma;
   EXPECT_NEAR(q.pressure, (gamma - 1) * q.state.energy / q.pore_volume, 1e-12 * q.pressure);
   EXPECT_NEAR(fluid.charge_mean_pressure(), q.pressure, 1e-9 * q.pressure);
-  EXPECT_EQ(q.summary(b.charge_mass, b.eta, 0)["charge_model"], "instant");
+  EXPECT_EQ(q.summary(b.charge_mass, b.eta, 0, 0)["charge_model"], "instant");
 }
 
 TEST(Bench, DefaultGeometryIsTheStudys) {

@@ -101,6 +101,56 @@ TEST(ChargeBurn, VieilleInAClosedBoxFollowsItsOde) {
   EXPECT_NEAR(fluid->charge_heat_released(), start.heat_to_come, 1e-9 * start.heat_to_come);
 }
 
+// charge.heat_loss in the same box: the gas at rest (Nu = 2, h = 2 k / d) cools on the solid that
+// half fills the box, S = (6 / d) (1 - eps) V, while the grains burn. The solver's pressure against
+// the ODE of the unburnt radius fraction and the gas's energy U:
+//   U' = c_v T_f m' - h S (U / (m c_v) - T_w),  p = (gamma - 1) U / V_gas.
+TEST(ChargeBurn, HeatLossToTheBlocksFollowsItsOde) {
+  const Box box;
+  auto fluid = box.solver();
+  Explosive bp;
+  const double mass = 10e-3;
+  ChargeState s = charge_state(bp, mass, 1.0, box.v_gas);
+  ChargeModelParams p;
+  p.grain_diameter = 0.6e-3, p.burn_rate = 0.01, p.burn_rate_exponent = 0.5;
+  p.flame_temperature = 2300;
+  p.heat_loss = true, p.block_size = 1e-3, p.wall_temperature = 293.15;
+  const ChargeStart start =
+      charge_models().make("vieille", p)->start(s, bp.gamma, box.v_gas, *fluid);
+  const double R = s.gas_constant, cv = R / (bp.gamma - 1), v = box.v_gas;
+  const double hs = 2 * 0.12 / p.block_size * (6 / p.block_size) * 0.5 * 1e-3;  // W/K
+  const double m0 = start.pressure * v / (R * p.flame_temperature);
+  // RK4 on (xi, U).
+  double xi = std::cbrt(1 - m0 / s.gas_mass), U = m0 * cv * p.flame_temperature, t = 0;
+  auto rates = [&](double x, double u, double& dx, double& du) {
+    const double m = s.gas_mass * (1 - x * x * x);
+    const double pr = (bp.gamma - 1) * u / v;
+    dx = x > 0 ? -p.burn_rate * std::sqrt(pr / 1e5) / (0.5 * p.grain_diameter) : 0;
+    const double dm = -3 * x * x * dx * s.gas_mass;
+    du = cv * p.flame_temperature * dm - hs * (u / (m * cv) - p.wall_temperature);
+  };
+  const double h = 1e-7;
+  for (double t_check : {2e-3, 5e-3, 10e-3}) {
+    while (fluid->time() < t_check - 1e-12) fluid->step(t_check - fluid->time());
+    for (; t < t_check - 1e-12; t += h) {
+      double x1, u1, x2, u2, x3, u3, x4, u4;
+      rates(xi, U, x1, u1);
+      rates(xi + 0.5 * h * x1, U + 0.5 * h * u1, x2, u2);
+      rates(xi + 0.5 * h * x2, U + 0.5 * h * u2, x3, u3);
+      rates(xi + h * x3, U + h * u3, x4, u4);
+      xi = std::max(0.0, xi + h / 6 * (x1 + 2 * x2 + 2 * x3 + x4));
+      U += h / 6 * (u1 + 2 * u2 + 2 * u3 + u4);
+    }
+    const double p_ode = (bp.gamma - 1) * U / v;
+    EXPECT_NEAR(fluid->charge_mean_pressure(), p_ode, 1e-3 * p_ode) << "t = " << t_check;
+    // The gas is below the flame temperature: the loss is there, and it is the ODE's.
+    const double T = fluid->charge_mean_pressure() * v / (fluid->charge_gas_mass() * R);
+    const double T_ode = U / (s.gas_mass * (1 - xi * xi * xi) * cv);
+    EXPECT_LT(T, 0.9 * p.flame_temperature);
+    EXPECT_NEAR(T, T_ode, 1e-3 * T_ode) << "t = " << t_check;
+  }
+}
+
 TEST(ChargeBurn, VieilleRefusesAChargeThatCannotFillItsRegion) {
   const Box box;
   auto fluid = box.solver();

@@ -45,23 +45,29 @@ void Solver::update_properties() {
 }
 
 ChargeBurn constant_heat(double energy, double duration) {
-  return [energy, duration](const BurnInput& in) {
-    const double left = std::min(in.time + in.dt, duration) - in.time;
-    return BurnStep{duration > 0 ? energy * std::max(0.0, left) / duration : 0.0, 0.0};
-  };
+  return {[energy, duration](const BurnInput& in) {
+            const double left = std::min(in.time + in.dt, duration) - in.time;
+            return BurnStep{duration > 0 ? energy * std::max(0.0, left) / duration : 0.0, 0.0};
+          },
+          false};
 }
 
 // The charge's burn over [t, t + dt], from the state at t.
 void Solver::burn(double dt) {
   heat_step_ = mass_step_ = 0;
   if (!par_.charge_burn) return;
-  const BurnStep b =
-      par_.charge_burn({time_, dt, charge_mean_pressure(), heat_released_, mass_added_});
-  if (!(b.heat >= 0 && b.mass >= 0 && std::isfinite(b.heat) && std::isfinite(b.mass)))
+  BurnInput in{time_, dt, charge_mean_pressure(), heat_released_, mass_added_};
+  if (par_.charge_burn.needs_contact) {
+    in.gas_volume = charge_gas_volume();
+    in.gas_mass = charge_gas_mass();
+    charge_solid_contact(in.solid_contact, in.contact_speed);
+  }
+  const BurnStep b = par_.charge_burn.step(in);
+  if (!(b.mass >= 0 && std::isfinite(b.heat) && std::isfinite(b.mass)))
     throw Error(
         fmt::format("fluid: the charge's burn gave heat {} J and gas mass {} kg at t = {} s",
                     b.heat, b.mass, time_));
-  if (b.heat > 0) heat_step_ = b.heat, mass_step_ = b.mass;
+  heat_step_ = b.heat, mass_step_ = b.mass;
 }
 
 // Heated gas is lighter at a given pressure: move the charge's adiabat so that its mass is what

@@ -53,6 +53,20 @@ double Solver::charge_mean_pressure() const {
   return w > 0 ? s / w : 0.0;
 }
 
+void Solver::charge_solid_contact(double& solid_volume, double& mean_speed) const {
+  double w = 0, su = 0;
+  for (int k = 0; k < nz_; ++k)
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        if (f_.solid[c] || f_.eps[c] >= 1) continue;
+        const double v = f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * grid_.volume(i, j, k);
+        if (v > 0) w += v, su += v * norm(velocity(c));
+      }
+  solid_volume = w;
+  mean_speed = w > 0 ? su / w : 0.0;
+}
+
 double Solver::alpha_min() const {
   double m = 1;
   for (std::size_t c = 0; c < f_.alpha.size(); ++c)

@@ -69,7 +69,7 @@ void Solver::project(double dt) {
 // The burn's heat of this step goes to the charge gas by volume: the heat per unit charge-gas
 // volume and time, W/m^3 (0 without a burn). A serial sum in cell order (a physics input).
 double Solver::heat_power_density(double dt) const {
-  if (!(heat_step_ > 0)) return 0.0;
+  if (heat_step_ == 0) return 0.0;
   double heat_weight = 0;
   for (int k = 0; k < nz_; ++k)
     for (int j = 0; j < ny_; ++j)
@@ -90,7 +90,7 @@ double Solver::heat_power_density(double dt) const {
 void Solver::secant_compressibility(double ratio_dt, double heat_per_volume) {
   parallel_for_range(grid_.cells(), [&](std::size_t c) {
     f_.kappa_sec[c] = f_.kappa[c];
-    if (heat_per_volume > 0 && f_.tag[c] > 0 && f_.alpha[c] < 1) return;
+    if (heat_per_volume != 0 && f_.tag[c] > 0 && f_.alpha[c] < 1) return;
     if (f_.kappa[c] == 0 || ratio_dt == 0) return;
     const double pn = std::max(f_.p[c], kPressureFloor);
     const double r = std::clamp(1 + ratio_dt * (f_.p[c] - f_.p_old[c]) / pn, 0.5, 2.0);
@@ -116,7 +116,7 @@ void Solver::assemble_cells(double dt, double heat_per_volume) {
     const double diag = f_.eps[c] * f_.kappa_sec[c] * V / dt;
     a[0] = diag;
     rhs[c] = diag * f_.p[c] - V * (f_.eps[c] - f_.eps_old[c]) / dt;  // deps/dt after the clip
-    if (heat_per_volume > 0 && f_.tag[c] > 0 && f_.alpha[c] < 1)
+    if (heat_per_volume != 0 && f_.tag[c] > 0 && f_.alpha[c] < 1)
       rhs[c] += (g_charge - 1) / (g_charge * std::max(f_.p[c], kPressureFloor)) * heat_per_volume *
                 f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * V;
   });

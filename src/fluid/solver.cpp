@@ -35,7 +35,8 @@ double Solver::step(double dt_cap) {
     f_.eps[c] = std::clamp(f_.eps[c] + dt * f_.deps_dt[c], par_.eps_min, 1.0);
   });
   burn(dt);
-  const double mass_before = heat_step_ > 0 ? charge_gas_mass() : 0.0;
+  const bool heated = heat_step_ != 0 || mass_step_ > 0;
+  const double mass_before = heated ? charge_gas_mass() : 0.0;
   using clk = std::chrono::steady_clock;
   const auto t0 = clk::now();
   predict_momentum(dt);
@@ -45,7 +46,7 @@ double Solver::step(double dt_cap) {
   advect_vof(dt);
   const auto t3 = clk::now();
   update_properties();
-  if (heat_step_ > 0) conserve_charge_mass(mass_before + mass_step_);
+  if (heated) conserve_charge_mass(mass_before + mass_step_);
   finish_step_checks();
   const auto t4 = clk::now();
   info_.wall_momentum = std::chrono::duration<double>(t1 - t0).count();

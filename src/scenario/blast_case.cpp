@@ -321,7 +321,8 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   }
   nlohmann::json s = rec.finish(drv, *dem, fluid);
   if (!measured.empty()) s["comparison"] = analysis::to_json(measured);
-  s.update(charge.summary(b.charge_mass, b.eta, fluid.charge_heat_released()));
+  s.update(charge.summary(b.charge_mass, b.eta, fluid.charge_heat_released(),
+                          fluid.charge_mass_added()));
   add_plaster_summary(s, dem->bonds(), skin);
   s["cells"] = grid.cells();
   s["end_time_s"] = fluid.time();

@@ -61,7 +61,7 @@ ChargeLoad ChargeLoad::place(const BlastSetup& b, cfddem::CoupledDriver& drv,
                                 .make(b.charge_model, b.charge_params)
                                 ->start(q.state, b.explosive.gamma, q.pore_volume, fluid);
   q.pressure = start.pressure, q.state.energy = start.energy;
-  q.heat_to_come = start.heat_to_come;
+  q.heat_to_come = start.heat_to_come, q.mass_to_come = start.mass_to_come;
   q.temperature = q.pressure / (start.density * q.state.gas_constant);
   // The Vieille burn does not use eta (its products bring their own energy): not in its line.
   const std::string eta =
@@ -74,17 +74,21 @@ ChargeLoad ChargeLoad::place(const BlastSetup& b, cfddem::CoupledDriver& drv,
   return q;
 }
 
-nlohmann::json ChargeLoad::summary(double charge_mass, double eta, double heat_released) const {
-  nlohmann::json s = {
-      {"charge_model", model},
-      {"charge_energy_J", state.energy},
-      {"charge_pressure_Pa", pressure},
-      {"charge_temperature_K", temperature},
-      {"charge_burn_time_s", burn_time},
-      {"charge_heat_released_J", heat_released},
-      {"charge_burnt_fraction", heat_to_come > 0 ? heat_released / heat_to_come : 1.0},
-      {"charge_pore_volume_m3", pore_volume},
-      {"charge_mass_g", charge_mass * 1e3}};
+nlohmann::json ChargeLoad::summary(double charge_mass, double eta, double heat_released,
+                                   double mass_added) const {
+  // The share burnt by the gas made where the burn makes gas (a heat loss leaves it alone).
+  const double burnt = mass_to_come > 0   ? mass_added / mass_to_come
+                       : heat_to_come > 0 ? heat_released / heat_to_come
+                                          : 1.0;
+  nlohmann::json s = {{"charge_model", model},
+                      {"charge_energy_J", state.energy},
+                      {"charge_pressure_Pa", pressure},
+                      {"charge_temperature_K", temperature},
+                      {"charge_burn_time_s", burn_time},
+                      {"charge_heat_released_J", heat_released},
+                      {"charge_burnt_fraction", burnt},
+                      {"charge_pore_volume_m3", pore_volume},
+                      {"charge_mass_g", charge_mass * 1e3}};
   if (model != "vieille") s["eta"] = eta;  // the Vieille burn's products bring their own energy
   return s;
 }

@@ -8,7 +8,7 @@ namespace {
 class InstantCharge final : public ChargeModel {
  public:
   ChargeStart start(const ChargeState& s, double, double, fluid::Solver& fluid) const override {
-    return {fluid.start_charge(s.density, s.pressure), s.density, s.energy, 0.0, ""};
+    return {fluid.start_charge(s.density, s.pressure), s.density, s.energy, 0.0, 0.0, ""};
   }
 };
 

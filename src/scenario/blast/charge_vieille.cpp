@@ -38,6 +38,42 @@ struct GrainBurn {
   }
 };
 
+// Transport properties of hot black-powder products (CO2, N2, CO, H2O at 1500-2300 K, orders):
+// thermal conductivity, viscosity and Prandtl number.
+constexpr double kGasConductivity = 0.12;  // W/(m K)
+constexpr double kGasViscosity = 6e-5;     // Pa s
+constexpr double kGasPrandtl = 0.7;
+
+/// The charge gas's heat to the blocks it wets over a step: h S (T - T_w) with S = (6/d) times
+/// the solid volume in the gas's cells and h = Nu k / d from Wakao & Kaguei's packed-bed
+/// correlation Nu = 2 + 1.1 Pr^(1/3) Re^0.6 (Re = rho u d / mu at the gas's mean speed there);
+/// T from the gas's mean state, T = p V / (m R). Integrated exactly over the step at fixed h S:
+/// the gas never cools below T_w.
+struct BlockCooling {
+  double d, wall_temperature, gas_constant, cv;
+
+  double heat_lost(const fluid::BurnInput& in) const {
+    if (!(in.gas_mass > 0 && in.gas_volume > 0 && in.solid_contact > 0)) return 0;
+    const double T = in.pressure * in.gas_volume / (in.gas_mass * gas_constant);
+    if (!(T > wall_temperature)) return 0;
+    const double re = in.gas_mass / in.gas_volume * in.contact_speed * d / kGasViscosity;
+    const double nu = 2 + 1.1 * std::cbrt(kGasPrandtl) * std::pow(re, 0.6);
+    const double hs = nu * kGasConductivity / d * (6 / d) * in.solid_contact;  // W/K
+    const double c = in.gas_mass * cv;                                         // J/K
+    return c * (T - wall_temperature) * -std::expm1(-hs * in.dt / c);
+  }
+};
+
+struct CooledGrainBurn {
+  GrainBurn burn;
+  BlockCooling cooling;
+  fluid::BurnStep operator()(const fluid::BurnInput& in) const {
+    fluid::BurnStep s = burn(in);
+    s.heat -= cooling.heat_lost(in);
+    return s;
+  }
+};
+
 class VieilleCharge final : public ChargeModel {
  public:
   explicit VieilleCharge(const ChargeModelParams& p) : p_(p) {}
@@ -58,13 +94,24 @@ class VieilleCharge final : public ChargeModel {
     const double heat_per_kg = R / (gamma - 1) * T;
     out.energy = s.gas_mass * heat_per_kg;
     out.heat_to_come = (s.gas_mass - at_start) * heat_per_kg;
-    fluid.set_charge_burn(GrainBurn{s.gas_mass, at_start, heat_per_kg, 0.5 * p_.grain_diameter,
-                                    p_.burn_rate, p_.burn_rate_exponent});
+    out.mass_to_come = s.gas_mass - at_start;
+    const GrainBurn grains{s.gas_mass,   at_start,
+                           heat_per_kg,  0.5 * p_.grain_diameter,
+                           p_.burn_rate, p_.burn_rate_exponent};
+    if (p_.heat_loss)
+      fluid.set_charge_burn(
+          {CooledGrainBurn{grains, {p_.block_size, p_.wall_temperature, R, R / (gamma - 1)}},
+           true});
+    else
+      fluid.set_charge_burn({grains, false});
     const double t_burn = 0.5 * p_.grain_diameter / p_.burn_rate;
     out.description = fmt::format(
         ", products at {:.0f} K; grains of {:.2g} mm at {:.3g} mm/s (p / 0.1 MPa)^{:.2g} (burnt "
-        "in {:.3g} ms at 0.1 MPa)",
-        T, p_.grain_diameter * 1e3, p_.burn_rate * 1e3, p_.burn_rate_exponent, t_burn * 1e3);
+        "in {:.3g} ms at 0.1 MPa){}",
+        T, p_.grain_diameter * 1e3, p_.burn_rate * 1e3, p_.burn_rate_exponent, t_burn * 1e3,
+        p_.heat_loss ? fmt::format("; cooling on the {:.3g} mm blocks at {:.0f} K",
+                                   p_.block_size * 1e3, p_.wall_temperature)
+                     : std::string());
     return out;
   }
 

@@ -143,6 +143,13 @@ void charge_keys(config::Section& root) {
       .doc(
           "charge.model = vieille: temperature at which the products leave the burning grain "
           "(black powder: 2000-2500 K); each kilogram of gas made brings c_v T of energy.");
+  c.boolean("heat_loss")
+      .def(false)
+      .doc(
+          "charge.model = vieille: the products lose heat to the blocks they wet, h S (T - T_w): "
+          "S the blocks' surface in the gas's cells (6 / block_size per solid volume), h from "
+          "Wakao & Kaguei's packed-bed correlation at the gas's speed there, T_w = "
+          "fluid.air_temperature (docs/theory.md, \"Heat loss to the blocks\").");
 
   // The blast keeps the study's rolling friction (the library's default, mu_r = 0.01 with the
   // cdt model): with the repose kind's calibrated values the bumpy 8-sphere blocks of the neat

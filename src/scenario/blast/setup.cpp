@@ -38,8 +38,14 @@ BlastSetup BlastSetup::from(const config::Table& t) {
   b.charge_mass = c.real("mass");
   b.eta = c.real("eta");
   b.charge_model = c.str("model");
-  b.charge_params = {c.real("burn_time"), c.real("grain_diameter"), c.real("burn_rate"),
-                     c.real("burn_rate_exponent"), c.real("flame_temperature")};
+  b.charge_params = {c.real("burn_time"),
+                     c.real("grain_diameter"),
+                     c.real("burn_rate"),
+                     c.real("burn_rate_exponent"),
+                     c.real("flame_temperature"),
+                     c.boolean("heat_loss"),
+                     G.block_size,
+                     t.real("fluid.air_temperature")};
   // Each model's own keys; a key set for another model is a warning.
   const bool burns_constant = b.charge_model == "constant_burn",
              vieille = b.charge_model == "vieille";
@@ -48,7 +54,8 @@ BlastSetup BlastSetup::from(const config::Table& t) {
                                   {"grain_diameter", vieille},
                                   {"burn_rate", vieille},
                                   {"burn_rate_exponent", vieille},
-                                  {"flame_temperature", vieille}})
+                                  {"flame_temperature", vieille},
+                                  {"heat_loss", vieille}})
     if (!used && c.is_set(key))
       log::warn("{}: key 'charge.{}' has no effect with charge.model = \"{}\"", c.where(key), key,
                 b.charge_model);

@@ -41,15 +41,23 @@ struct GasRegion {
 /// gas takes its share of the heat (by gas volume) and expands by (gamma - 1) / (gamma p) per
 /// joule; the charge gas's density then follows its mass, the old plus `mass` (docs/theory.md).
 struct BurnInput {
-  double time = 0, dt = 0;  // s: the step [time, time + dt]
-  double pressure = 0;      // mean pressure of the charge gas, Pa
-  double heat_released = 0, mass_added = 0;  // J, kg so far
+  double time = 0, dt = 0;                   // s: the step [time, time + dt]
+  double pressure = 0;                       // mean pressure of the charge gas, Pa
+  double heat_released = 0, mass_added = 0;  // J, kg so far (the net heat, losses included)
+  // With ChargeBurn::needs_contact only (else 0): the charge gas's volume (m^3) and mass (kg),
+  // the solid volume it wets, sum c (1 - alpha) (1 - eps) V (m^3), and its mean speed there,
+  // weighted alike (m/s).
+  double gas_volume = 0, gas_mass = 0, solid_contact = 0, contact_speed = 0;
 };
 struct BurnStep {
-  double heat = 0;  // J over the step
+  double heat = 0;  // J over the step; < 0: the gas loses heat
   double mass = 0;  // kg of gas made over the step (0: the heat heats the gas there is)
 };
-using ChargeBurn = std::function<BurnStep(const BurnInput&)>;
+struct ChargeBurn {
+  std::function<BurnStep(const BurnInput&)> step;
+  bool needs_contact = false;  // fill BurnInput's gas and contact fields (three more sums a step)
+  explicit operator bool() const { return static_cast<bool>(step); }
+};
 
 /// Heat `energy` J released at the constant rate energy / duration from t = 0 (no gas made).
 ChargeBurn constant_heat(double energy, double duration);

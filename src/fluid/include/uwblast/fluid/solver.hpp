@@ -87,6 +87,9 @@ class Solver {
   double charge_gas_volume() const;     // tagged bubble: sum c (1 - alpha) eps V
   double charge_mean_pressure() const;  // gas-volume-weighted mean pressure of the tagged bubble
   double charge_gas_mass() const;       // sum c (1 - alpha) eps V rho_charge(p), kg
+  /// The solid volume the charge gas wets, sum c (1 - alpha) (1 - eps) V (m^3), and the gas's
+  /// mean interstitial speed there, weighted alike (m/s).
+  void charge_solid_contact(double& solid_volume, double& mean_speed) const;
   double charge_heat_released() const { return heat_released_; }  // J so far
   double charge_mass_added() const { return mass_added_; }        // kg of gas the burn made
   double alpha_min() const;

@@ -45,9 +45,10 @@ ChargeState charge_state(const Explosive& x, double mass, double eta, double gas
 ///   cfddem::CoupledDriver drv(dem, fluid, opt);
 ///   const ChargeLoad q = ChargeLoad::place(b, drv, fluid);
 struct ChargeLoad {
-  ChargeState state{};  // energy: what the model puts into the gas in all
+  ChargeState state{};                   // energy: what the model puts into the gas in all
   double pressure = 0, temperature = 0;  // the gas the fluid starts with, Pa, K
   double heat_to_come = 0;               // J the burn adds after t = 0 (none: all in the gas)
+  double mass_to_come = 0;               // kg of gas the burn makes after t = 0
   double region_volume = 0;              // m^3
   double pore_volume = 0;                // m^3
   std::size_t cells = 0;                 // fluid cells the region reaches
@@ -63,7 +64,9 @@ struct ChargeLoad {
   /// rest of the energy as heat.
   static ChargeLoad place(const BlastSetup& b, cfddem::CoupledDriver& drv, fluid::Solver& fluid);
   /// summary.json's charge keys (heat_released: what the solver actually released).
-  nlohmann::json summary(double charge_mass, double eta, double heat_released) const;
+  /// heat_released: the net heat (a loss counted); mass_added: the gas the burn made, kg.
+  nlohmann::json summary(double charge_mass, double eta, double heat_released,
+                         double mass_added) const;
 };
 
 }  // namespace uwb::scenario::blast

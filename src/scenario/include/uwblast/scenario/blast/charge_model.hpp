@@ -20,6 +20,7 @@ struct ChargeStart {
   double density = 0;       // the gas's density at t = 0, kg/m^3
   double energy = 0;        // J the gas holds once the charge has burnt (without expansion)
   double heat_to_come = 0;  // J of that the burn adds after t = 0 (0: all in the gas)
+  double mass_to_come = 0;  // kg of gas the burn makes after t = 0 (0: it only heats)
   std::string description;  // for the log, e.g. "345 J burnt over 2.5 ms"
 };
 
@@ -39,6 +40,11 @@ struct ChargeModelParams {
   double burn_rate = 0;           // a, m/s at 0.1 MPa
   double burn_rate_exponent = 0;  // n
   double flame_temperature = 0;   // K
+  // vieille: the products lose heat to the blocks they wet (charge.heat_loss), of size d, at the
+  // wall temperature (docs/theory.md, "Heat loss to the blocks").
+  bool heat_loss = false;
+  double block_size = 0.01;          // m
+  double wall_temperature = 293.15;  // K
 };
 
 const ModelRegistry<ChargeModel, const ChargeModelParams&>& charge_models();

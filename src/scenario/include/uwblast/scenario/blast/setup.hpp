@@ -8,9 +8,9 @@
 #include "uwblast/dem/system.hpp"
 #include "uwblast/fluid/solver.hpp"
 #include "uwblast/scenario/blast/bench.hpp"
-#include "uwblast/scenario/blast/plaster.hpp"
 #include "uwblast/scenario/blast/charge.hpp"
 #include "uwblast/scenario/blast/charge_model.hpp"
+#include "uwblast/scenario/blast/plaster.hpp"
 #include "uwblast/scenario/case_check.hpp"
 
 namespace uwb::scenario::blast {
@@ -33,9 +33,9 @@ struct BlastSetup {
   double charge_mass = 0, eta = 0;  // [charge]
   std::string charge_model;         // charge.model (charge_model.hpp)
   ChargeModelParams charge_params;  // the model's own keys
-  dem::BlockMaterial block;                        // [blocks]
-  dem::Template block_template;                    // on material 0 (the block's)
-  dem::Material tank_material;                     // [tank_walls]
+  dem::BlockMaterial block;         // [blocks]
+  dem::Template block_template;     // on material 0 (the block's)
+  dem::Material tank_material;      // [tank_walls]
   dem::Interaction tank_interaction;
   GridSpec grid;
   fluid::FluidParams fluid;     // [fluid], before the bench's obstacles and the charge
