@@ -151,6 +151,27 @@ TEST(ChargeBurn, HeatLossToTheBlocksFollowsItsOde) {
   }
 }
 
+// The loss is an exchange with the solid: a box of gas without solid (eps = 1) loses nothing, and
+// burns exactly as without the loss.
+TEST(ChargeBurn, HeatLossNeedsSolidToWet) {
+  const Box box;
+  Explosive bp;
+  double p_end[2];
+  for (int loss = 0; loss < 2; ++loss) {
+    auto fluid = box.solver();
+    std::fill(fluid->eps().begin(), fluid->eps().end(), 1.0);
+    ChargeState s = charge_state(bp, 10e-3, 1.0, 2 * box.v_gas);
+    ChargeModelParams p;
+    p.grain_diameter = 0.6e-3, p.burn_rate = 0.01, p.burn_rate_exponent = 0.5;
+    p.flame_temperature = 2300, p.heat_loss = loss == 1, p.block_size = 1e-3;
+    charge_models().make("vieille", p)->start(s, bp.gamma, 2 * box.v_gas, *fluid);
+    while (fluid->time() < 3e-3 - 1e-12) fluid->step(3e-3 - fluid->time());
+    p_end[loss] = fluid->charge_mean_pressure();
+  }
+  EXPECT_GT(p_end[0], 1e6);
+  EXPECT_EQ(p_end[1], p_end[0]);
+}
+
 TEST(ChargeBurn, VieilleRefusesAChargeThatCannotFillItsRegion) {
   const Box box;
   auto fluid = box.solver();

@@ -42,6 +42,7 @@ void Solver::visit_state(Self& s, Visit&& visit) {
                          {"dt_prev", &s.dt_prev_},
                          {"last_gas_change", &s.last_gas_change_},
                          {"heat_step", &s.heat_step_},
+                         {"contact_heat_step", &s.contact_heat_step_},
                          {"heat_released", &s.heat_released_},
                          {"mass_step", &s.mass_step_},
                          {"mass_added", &s.mass_added_},

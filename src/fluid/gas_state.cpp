@@ -54,7 +54,7 @@ ChargeBurn constant_heat(double energy, double duration) {
 
 // The charge's burn over [t, t + dt], from the state at t.
 void Solver::burn(double dt) {
-  heat_step_ = mass_step_ = 0;
+  heat_step_ = mass_step_ = contact_heat_step_ = 0;
   if (!par_.charge_burn) return;
   BurnInput in{time_, dt, charge_mean_pressure(), heat_released_, mass_added_};
   if (par_.charge_burn.needs_contact) {
@@ -63,11 +63,13 @@ void Solver::burn(double dt) {
     charge_solid_contact(in.solid_contact, in.contact_speed);
   }
   const BurnStep b = par_.charge_burn.step(in);
-  if (!(b.mass >= 0 && std::isfinite(b.heat) && std::isfinite(b.mass)))
-    throw Error(
-        fmt::format("fluid: the charge's burn gave heat {} J and gas mass {} kg at t = {} s",
-                    b.heat, b.mass, time_));
-  heat_step_ = b.heat, mass_step_ = b.mass;
+  if (!(b.mass >= 0 && std::isfinite(b.heat) && std::isfinite(b.mass) &&
+        std::isfinite(b.contact_heat)))
+    throw Error(fmt::format(
+        "fluid: the charge's burn gave heat {} J (and {} J at the solids) and gas mass {} kg at "
+        "t = {} s",
+        b.heat, b.contact_heat, b.mass, time_));
+  heat_step_ = b.heat, mass_step_ = b.mass, contact_heat_step_ = b.contact_heat;
 }
 
 // Heated gas is lighter at a given pressure: move the charge's adiabat so that its mass is what
@@ -76,7 +78,7 @@ void Solver::conserve_charge_mass(double mass_target) {
   const double mass_after = charge_gas_mass();
   if (mass_after > 0 && mass_target > 0) rho_charge0_ *= mass_target / mass_after;
   update_properties();
-  heat_released_ += heat_step_;
+  heat_released_ += heat_step_ + contact_heat_step_;
   mass_added_ += mass_step_;
 }
 

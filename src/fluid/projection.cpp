@@ -31,12 +31,12 @@ void Solver::project(double dt) {
   auto& rhs = f_.work;
   const double p_top = par_.p_atm + par_.gauge_pressure;
   const double ratio_dt = dt_prev_ > 0 ? dt / dt_prev_ : 0.0;
-  const double heat_per_volume = heat_power_density(dt);  // W/m^3
-  secant_compressibility(ratio_dt, heat_per_volume);
+  const HeatDensity heat = heat_power_density(dt);
+  secant_compressibility(ratio_dt, heat.any());
   f_.p_old = f_.p;
   // The diagonal's storage term and the source of each cell, then the faces of each axis add
   // their coefficients to the cells on either side (in the order -x, +x, -y, +y, -z, +z).
-  assemble_cells(dt, heat_per_volume);
+  assemble_cells(dt, heat);
   assemble_faces<0>(p_top);
   assemble_faces<1>(p_top);
   assemble_faces<2>(p_top);
@@ -66,19 +66,24 @@ void Solver::project(double dt) {
   correct_velocity<2>(p_top);
 }
 
-// The burn's heat of this step goes to the charge gas by volume: the heat per unit charge-gas
-// volume and time, W/m^3 (0 without a burn). A serial sum in cell order (a physics input).
-double Solver::heat_power_density(double dt) const {
-  if (heat_step_ == 0) return 0.0;
-  double heat_weight = 0;
+// The burn's heat of this step goes to the charge gas by volume (W per m^3 of charge gas), its
+// exchange with the solids by the solid the gas wets (W per m^3 of that solid); 0 without a
+// burn. Serial sums in cell order (a physics input).
+Solver::HeatDensity Solver::heat_power_density(double dt) const {
+  HeatDensity h;
+  if (heat_step_ == 0 && contact_heat_step_ == 0) return h;
+  double gas = 0, contact = 0;
   for (int k = 0; k < nz_; ++k)
     for (int j = 0; j < ny_; ++j)
       for (int i = 0; i < nx_; ++i) {
         const std::size_t c = grid_.index(i, j, k);
-        if (!f_.solid[c])
-          heat_weight += f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
+        if (f_.solid[c]) continue;
+        const double g = f_.tag[c] * (1 - f_.alpha[c]) * grid_.volume(i, j, k);
+        gas += g * f_.eps[c], contact += g * (1 - f_.eps[c]);
       }
-  return heat_weight > 0 ? heat_step_ / (heat_weight * dt) : 0.0;
+  if (gas > 0) h.gas = heat_step_ / (gas * dt);
+  if (contact > 0) h.contact = contact_heat_step_ / (contact * dt);
+  return h;
 }
 
 // Secant compressibility: the adiabatic volume change of the gas over the step,
@@ -87,10 +92,10 @@ double Solver::heat_power_density(double dt) const {
 // pressure a joule expands the charge gas by (gamma - 1) / (gamma p); heated cells keep the
 // tangent kappa: their pressure change is not adiabatic, so the adiabat's secant does not apply
 // (with it a rigid box would over-predict the pressure rise).
-void Solver::secant_compressibility(double ratio_dt, double heat_per_volume) {
+void Solver::secant_compressibility(double ratio_dt, bool heated) {
   parallel_for_range(grid_.cells(), [&](std::size_t c) {
     f_.kappa_sec[c] = f_.kappa[c];
-    if (heat_per_volume != 0 && f_.tag[c] > 0 && f_.alpha[c] < 1) return;
+    if (heated && f_.tag[c] > 0 && f_.alpha[c] < 1) return;
     if (f_.kappa[c] == 0 || ratio_dt == 0) return;
     const double pn = std::max(f_.p[c], kPressureFloor);
     const double r = std::clamp(1 + ratio_dt * (f_.p[c] - f_.p_old[c]) / pn, 0.5, 2.0);
@@ -101,7 +106,7 @@ void Solver::secant_compressibility(double ratio_dt, double heat_per_volume) {
 }
 
 // The cells' part of the Helmholtz system: the storage term on the diagonal, the source.
-void Solver::assemble_cells(double dt, double heat_per_volume) {
+void Solver::assemble_cells(double dt, const HeatDensity& heat) {
   constexpr int S = PressureSolver::kStencil;
   auto& rhs = f_.work;
   const double g_charge = par_.charge.gamma;
@@ -116,9 +121,10 @@ void Solver::assemble_cells(double dt, double heat_per_volume) {
     const double diag = f_.eps[c] * f_.kappa_sec[c] * V / dt;
     a[0] = diag;
     rhs[c] = diag * f_.p[c] - V * (f_.eps[c] - f_.eps_old[c]) / dt;  // deps/dt after the clip
-    if (heat_per_volume != 0 && f_.tag[c] > 0 && f_.alpha[c] < 1)
-      rhs[c] += (g_charge - 1) / (g_charge * std::max(f_.p[c], kPressureFloor)) * heat_per_volume *
-                f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * V;
+    if (heat.any() && f_.tag[c] > 0 && f_.alpha[c] < 1)
+      rhs[c] += (g_charge - 1) / (g_charge * std::max(f_.p[c], kPressureFloor)) *
+                (heat.gas * f_.eps[c] + heat.contact * (1 - f_.eps[c])) * f_.tag[c] *
+                (1 - f_.alpha[c]) * V;
   });
 }
 

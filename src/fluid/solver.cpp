@@ -35,7 +35,7 @@ double Solver::step(double dt_cap) {
     f_.eps[c] = std::clamp(f_.eps[c] + dt * f_.deps_dt[c], par_.eps_min, 1.0);
   });
   burn(dt);
-  const bool heated = heat_step_ != 0 || mass_step_ > 0;
+  const bool heated = heat_step_ != 0 || contact_heat_step_ != 0 || mass_step_ > 0;
   const double mass_before = heated ? charge_gas_mass() : 0.0;
   using clk = std::chrono::steady_clock;
   const auto t0 = clk::now();

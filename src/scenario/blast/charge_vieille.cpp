@@ -69,7 +69,7 @@ struct CooledGrainBurn {
   BlockCooling cooling;
   fluid::BurnStep operator()(const fluid::BurnInput& in) const {
     fluid::BurnStep s = burn(in);
-    s.heat -= cooling.heat_lost(in);
+    s.contact_heat = -cooling.heat_lost(in);  // in the pores, where the gas meets the blocks
     return s;
   }
 };

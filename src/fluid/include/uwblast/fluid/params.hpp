@@ -50,8 +50,11 @@ struct BurnInput {
   double gas_volume = 0, gas_mass = 0, solid_contact = 0, contact_speed = 0;
 };
 struct BurnStep {
-  double heat = 0;  // J over the step; < 0: the gas loses heat
+  double heat = 0;  // J over the step, shared by the charge gas's volume
   double mass = 0;  // kg of gas made over the step (0: the heat heats the gas there is)
+  // J over the step (< 0: a loss) shared by the solid the gas wets, c (1 - alpha) (1 - eps) V:
+  // a heat exchange with the particles stays in the pores.
+  double contact_heat = 0;
 };
 struct ChargeBurn {
   std::function<BurnStep(const BurnInput&)> step;

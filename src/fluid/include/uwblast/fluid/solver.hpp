@@ -148,9 +148,13 @@ class Solver {
                        double& lap) const;
   // Projection (projection.cpp).
   void project(double dt);
-  double heat_power_density(double dt) const;
-  void secant_compressibility(double ratio_dt, double heat_per_volume);
-  void assemble_cells(double dt, double heat_per_volume);
+  struct HeatDensity {
+    double gas = 0, contact = 0;  // W per m^3 of charge gas; W per m^3 of solid it wets
+    bool any() const { return gas != 0 || contact != 0; }
+  };
+  HeatDensity heat_power_density(double dt) const;
+  void secant_compressibility(double ratio_dt, bool heated);
+  void assemble_cells(double dt, const HeatDensity& heat);
   template <int D>
   void assemble_faces(double p_top);
   void subtract_operator_of_pressure();
@@ -181,6 +185,7 @@ class Solver {
   double p_charge_ambient_ = 0;  // hydrostatic pressure over the charge gas at t = 0, Pa
   double time_ = 0, dt_prev_ = 0, last_gas_change_ = 0;
   double heat_step_ = 0, heat_released_ = 0;  // J released in this step, in all
+  double contact_heat_step_ = 0;              // J of this step's heat shared by the solid wetted
   double mass_step_ = 0, mass_added_ = 0;     // kg of charge gas made in this step, in all
   long long steps_ = 0;
   int sweep_order_ = 0;
