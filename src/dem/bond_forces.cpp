@@ -78,8 +78,8 @@ void System::bond_forces() {
   for (std::size_t k = 0; k < bs.size(); ++k) {
     if (bs.broken[k]) continue;
     const int a = bs.a[k], b = bs.b[k];
-    const bool sa = any_asleep && asleep[a], sb = b < 0 || (any_asleep && asleep[b]);
-    if (sa && sb) continue;
+    const bool sa = any_asleep && asleep[a], b_asleep = b >= 0 && any_asleep && asleep[b];
+    if (sa && (b < 0 || b_asleep)) continue;
     const Anchor pa = anchor_of(cl_, templates_, a, bs.arm_a[k]);
     const Anchor pb = anchor_b(bs, k, cl_, templates_);
     const BondLaw& law = bs.law[k];
@@ -91,11 +91,10 @@ void System::bond_forces() {
     const Vec3 f = spring + law.damping * (pb.v - pa.v);
     bs.force[k] = f;
     if (!sa) cl_.f_contact[a] += f, cl_.t_contact[a] += cross(pa.arm, f);
-    if (b >= 0 && !(any_asleep && asleep[b]))
-      cl_.f_contact[b] -= f, cl_.t_contact[b] -= cross(pb.arm, f);
+    if (b >= 0 && !b_asleep) cl_.f_contact[b] -= f, cl_.t_contact[b] -= cross(pb.arm, f);
     if (any_asleep && b >= 0) {
       if (sa && sleep_.motion[b] > params_.sleep_speed) sleep_.wake_lists[0].push_back(a);
-      if (asleep[b] && sleep_.motion[a] > params_.sleep_speed) sleep_.wake_lists[0].push_back(b);
+      if (b_asleep && sleep_.motion[a] > params_.sleep_speed) sleep_.wake_lists[0].push_back(b);
     }
   }
 }

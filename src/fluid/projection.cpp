@@ -78,8 +78,9 @@ Solver::HeatDensity Solver::heat_power_density(double dt) const {
       for (int i = 0; i < nx_; ++i) {
         const std::size_t c = grid_.index(i, j, k);
         if (f_.solid[c]) continue;
-        const double g = f_.tag[c] * (1 - f_.alpha[c]) * grid_.volume(i, j, k);
-        gas += g * f_.eps[c], contact += g * (1 - f_.eps[c]);
+        // The burn's sum as it always was (a run without a contact heat keeps its bits).
+        gas += f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
+        contact += f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * grid_.volume(i, j, k);
       }
   if (gas > 0) h.gas = heat_step_ / (gas * dt);
   if (contact > 0) h.contact = contact_heat_step_ / (contact * dt);
@@ -121,10 +122,12 @@ void Solver::assemble_cells(double dt, const HeatDensity& heat) {
     const double diag = f_.eps[c] * f_.kappa_sec[c] * V / dt;
     a[0] = diag;
     rhs[c] = diag * f_.p[c] - V * (f_.eps[c] - f_.eps_old[c]) / dt;  // deps/dt after the clip
-    if (heat.any() && f_.tag[c] > 0 && f_.alpha[c] < 1)
-      rhs[c] += (g_charge - 1) / (g_charge * std::max(f_.p[c], kPressureFloor)) *
-                (heat.gas * f_.eps[c] + heat.contact * (1 - f_.eps[c])) * f_.tag[c] *
-                (1 - f_.alpha[c]) * V;
+    if (heat.any() && f_.tag[c] > 0 && f_.alpha[c] < 1) {
+      const double expand = (g_charge - 1) / (g_charge * std::max(f_.p[c], kPressureFloor));
+      rhs[c] += expand * heat.gas * f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * V;
+      if (heat.contact != 0)
+        rhs[c] += expand * heat.contact * f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * V;
+    }
   });
 }
 

@@ -1,8 +1,7 @@
 #include "uwblast/scenario/blast/plaster.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <map>
-#include <tuple>
 
 namespace uwb::scenario::blast {
 
@@ -18,14 +17,14 @@ std::vector<PlasterFace> add_plaster_bonds(dem::System& s, const BenchGeometry& 
   Vec3 lo{1e300, 1e300, 1e300};
   for (const Vec3& p : initial)
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-  std::map<std::tuple<int, int, int>, int> at;
+  std::vector<int> at(std::size_t(n) * n * n, -1);  // lattice (i, j, k) -> clump
   for (std::size_t c = 0; c < initial.size(); ++c) {
     const Vec3 d = (1 / a) * (initial[c] - lo);
-    at[{int(std::lround(d.x)), int(std::lround(d.y)), int(std::lround(d.z))}] = int(c);
+    at[std::lround(d.x) + n * (std::lround(d.y) + n * std::lround(d.z))] = int(c);
   }
   auto clump = [&](int i, int j, int l) {
-    auto it = at.find({i, j, l});
-    return it == at.end() ? -1 : it->second;
+    const bool inside = i >= 0 && j >= 0 && l >= 0 && i < n && j < n && l < n;
+    return inside ? at[i + std::size_t(n) * (j + std::size_t(n) * l)] : -1;
   };
   // The centre of clump c's outer face (outward along `out` in its own frame, which is the
   // world's at the lattice placement).
