@@ -8,6 +8,9 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libhypre-dev libopenmpi-dev openmpi-bin
   libhdf5-openmpi-dev
+  # Zoltan (recursive coordinate bisection of the grid over MPI ranks); its CMake target links
+  # the Scotch libraries and zlib by path, so their -dev packages come with it.
+  libtrilinos-zoltan-dev libptscotch-dev libscotch-dev zlib1g-dev
   python3 python3-matplotlib python3-numpy
 )
 # clang-14 with libFuzzer (libclang-rt-14-dev): the case loader's fuzz target (scripts/fuzz.sh)

@@ -35,8 +35,19 @@ add_test(NAME report.blast_in_browser COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DCH
          "-DGROUPS=pile;velocities;bubble;charge;cost" "-DLEAD=pile_profile;velocities" -DNESTED=1
          "-DREASON=no front block reached 100 mm"
          -P ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser.cmake)
+# A GoogleTest executable (with tests/parallel/mpi_main.cpp) run on 1, 2, 3 and 4 MPI ranks as
+# NAME_np1 ... NAME_np4: 3 divides no grid of the tests, and oversubscribing the cores is fine.
+function(add_mpi_tests name target)
+  foreach(n 1 2 3 4)
+    add_test(NAME ${name}_np${n}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe
+                     $<TARGET_FILE:${target}>)
+    set_tests_properties(${name}_np${n} PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT
+      "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fluid/lsan.supp:print_suppressions=0;ASAN_OPTIONS=fast_unwind_on_malloc=0")
+  endforeach()
+endfunction()
 # Per-library unit tests live in tests/<lib>/ (each folder has its own CMakeLists.txt).
-foreach(lib dem fluid coupling cfddem analysis scenario)
+foreach(lib parallel dem fluid coupling cfddem analysis scenario)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
     add_subdirectory(${lib})
   endif()

@@ -8,23 +8,28 @@
 #include <cstdlib>
 
 #include "uwblast/core/error.hpp"
+#include "uwblast/parallel/comm.hpp"
 
 namespace uwb::fluid {
 
-void ensure_mpi() {
-  int init = 0;
-  MPI_Initialized(&init);
-  if (init) return;
-  MPI_Init(nullptr, nullptr);
+namespace {
+// hypre once, after MPI and finalised before it (atexit runs in reverse order).
+void ensure_hypre() {
+  static bool initialised = false;
+  if (initialised) return;
+  par::ensure_mpi();
   HYPRE_Init();
+  initialised = true;
   std::atexit([] {
     int fin = 0;
     MPI_Finalized(&fin);
-    if (!fin) HYPRE_Finalize(), MPI_Finalize();
+    if (!fin) HYPRE_Finalize();
   });
 }
+}  // namespace
 
 struct PressureSolver::Impl {
+  par::Comm comm = par::Comm::self();
   HYPRE_StructGrid grid{};
   HYPRE_StructStencil stencil{};
   HYPRE_StructMatrix A{};
@@ -42,11 +47,11 @@ struct PressureSolver::Impl {
 // A new PCG with a PFMG hierarchy built from the matrix A holds now.
 void PressureSolver::Impl::setup() {
   if (pcg) HYPRE_StructPFMGDestroy(pfmg), HYPRE_StructPCGDestroy(pcg);
-  HYPRE_StructPCGCreate(MPI_COMM_WORLD, &pcg);
+  HYPRE_StructPCGCreate(comm.raw(), &pcg);
   HYPRE_StructPCGSetMaxIter(pcg, opt.max_iter);
   HYPRE_StructPCGSetTwoNorm(pcg, 1);
   HYPRE_StructPCGSetRelChange(pcg, 0);
-  HYPRE_StructPFMGCreate(MPI_COMM_WORLD, &pfmg);
+  HYPRE_StructPFMGCreate(comm.raw(), &pfmg);
   HYPRE_StructPFMGSetMaxIter(pfmg, 1);
   HYPRE_StructPFMGSetTol(pfmg, 0.0);
   HYPRE_StructPFMGSetZeroGuess(pfmg);
@@ -59,25 +64,27 @@ void PressureSolver::Impl::setup() {
   HYPRE_StructPCGSetup(pcg, A, b, x);
 }
 
-PressureSolver::PressureSolver(int nx, int ny, int nz, PressureSolverOptions options)
+PressureSolver::PressureSolver(const par::Comm& comm, const par::IndexBox& own,
+                               PressureSolverOptions options)
     : impl_(new Impl) {
-  ensure_mpi();
+  ensure_hypre();
   auto& m = *impl_;
+  m.comm = comm;
   m.opt = options;
   m.opt.setup_interval = std::max(1, m.opt.setup_interval);
-  m.hi[0] = nx - 1, m.hi[1] = ny - 1, m.hi[2] = nz - 1;
-  HYPRE_StructGridCreate(MPI_COMM_WORLD, 3, &m.grid);
+  for (int d = 0; d < 3; ++d) m.lo[d] = own.lo[d], m.hi[d] = own.hi[d] - 1;  // hypre: inclusive
+  HYPRE_StructGridCreate(comm.raw(), 3, &m.grid);
   HYPRE_StructGridSetExtents(m.grid, m.lo, m.hi);
   HYPRE_StructGridAssemble(m.grid);
   HYPRE_StructStencilCreate(3, kStencil, &m.stencil);
   const HYPRE_Int off[kStencil][3] = {{0, 0, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
   for (int e = 0; e < kStencil; ++e)
     HYPRE_StructStencilSetElement(m.stencil, e, const_cast<HYPRE_Int*>(off[e]));
-  HYPRE_StructMatrixCreate(MPI_COMM_WORLD, m.grid, m.stencil, &m.A);
+  HYPRE_StructMatrixCreate(comm.raw(), m.grid, m.stencil, &m.A);
   HYPRE_StructMatrixSetSymmetric(m.A, 1);
   HYPRE_StructMatrixInitialize(m.A);
-  HYPRE_StructVectorCreate(MPI_COMM_WORLD, m.grid, &m.b);
-  HYPRE_StructVectorCreate(MPI_COMM_WORLD, m.grid, &m.x);
+  HYPRE_StructVectorCreate(comm.raw(), m.grid, &m.b);
+  HYPRE_StructVectorCreate(comm.raw(), m.grid, &m.x);
   HYPRE_StructVectorInitialize(m.b);
   HYPRE_StructVectorInitialize(m.x);
 }
@@ -99,9 +106,12 @@ bool PressureSolver::solve(const std::vector<double>& coeffs, const std::vector<
   auto& m = *impl_;
   double b2 = 0;
   for (double v : rhs) b2 += v * v;
+  b2 = m.comm.sum_in_rank_order(b2);
   // A zero initial guess that already meets the tolerance needs no iteration (PCG would do one).
+  // Every rank must take the same branch: the guess is zero only if it is zero on all.
   bool zero_guess = true;
   for (double v : x) zero_guess = zero_guess && v == 0;
+  zero_guess = m.comm.min(zero_guess ? 1.0 : 0.0) > 0;
   if (zero_guess && std::sqrt(b2) <= abs_tol) {
     iterations = 0, residual = std::sqrt(b2);
     return true;

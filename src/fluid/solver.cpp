@@ -17,7 +17,8 @@ Solver::Solver(Grid grid, FluidParams params)
       m_(grid_),
       f_(grid_.cells(), m_) {
   check_params();
-  psolve_ = std::make_unique<PressureSolver>(nx_, ny_, nz_, par_.pressure_solver);
+  psolve_ = std::make_unique<PressureSolver>(
+      par::Comm::self(), par::IndexBox::of_size(nx_, ny_, nz_), par_.pressure_solver);
   initialise();
 }
 

@@ -1,14 +1,14 @@
 #pragma once
 // The pressure Helmholtz problem on the structured grid, solved by hypre's Struct interface
-// (PFMG-preconditioned PCG) through MPI (one rank owns the whole box for now; the same calls
-// run distributed once the box is split). Grid, stencil, matrix and vectors are created once;
-// each solve only refills the coefficients.
+// (PFMG-preconditioned PCG) through MPI. Each rank of the communicator gives its own box of the
+// grid (no rank holds the whole grid); on one rank the box is the grid. Grid, stencil, matrix
+// and vectors are created once; each solve only refills the coefficients.
 #include <vector>
 
-namespace uwb::fluid {
+#include "uwblast/parallel/comm.hpp"
+#include "uwblast/parallel/index_box.hpp"
 
-/// Initialises MPI (once, finalised at exit) if the program has not done it.
-void ensure_mpi();
+namespace uwb::fluid {
 
 /// Settings of the PFMG-preconditioned PCG solve.
 struct PressureSolverOptions {
@@ -25,16 +25,18 @@ class PressureSolver {
   /// -x, -y, -z (the +d entry of a cell is the -d entry of its upper neighbour). Half the
   /// matrix to stream through memory in every matrix-vector product and relaxation sweep.
   static constexpr int kStencil = 4;
+  /// `own`: this rank's box of cells (global indices); the boxes of the ranks tile the grid.
   /// The hierarchy is rebuilt every `setup_interval` solves (and when the iteration count has
-  /// grown by half since the last rebuild).
-  PressureSolver(int nx, int ny, int nz, PressureSolverOptions options);
+  /// grown by half since the last rebuild). Collective over `comm`.
+  PressureSolver(const par::Comm& comm, const par::IndexBox& own, PressureSolverOptions options);
   ~PressureSolver();
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;
 
-  /// Solve A x = b until ||b - A x||_2 <= abs_tol; `coeffs` holds kStencil values per cell
-  /// (cell-major), x is the initial guess on entry. Returns false when hypre did not converge.
-  /// `residual` is the final ||b - A x||_2.
+  /// Solve A x = b until ||b - A x||_2 <= abs_tol (the norm over all ranks); `coeffs` holds
+  /// kStencil values per cell of the own box (cell-major, x fastest; the -d entry of a cell on
+  /// the grid's lower boundary is 0), x is the initial guess on entry. Collective. Returns false
+  /// when hypre did not converge. `residual` is the final ||b - A x||_2.
   bool solve(const std::vector<double>& coeffs, const std::vector<double>& rhs,
              std::vector<double>& x, double abs_tol, int& iterations, double& residual);
 

@@ -1,0 +1,70 @@
+#include "uwblast/parallel/comm.hpp"
+
+#include <cstdlib>
+
+namespace uwb::par {
+
+void ensure_mpi() {
+  int init = 0;
+  MPI_Initialized(&init);
+  if (init) return;
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  std::atexit([] {
+    int fin = 0;
+    MPI_Finalized(&fin);
+    if (!fin) MPI_Finalize();
+  });
+}
+
+Comm Comm::world() {
+  ensure_mpi();
+  return Comm(MPI_COMM_WORLD);
+}
+
+Comm Comm::self() {
+  ensure_mpi();
+  return Comm(MPI_COMM_SELF);
+}
+
+Comm::Comm(MPI_Comm c) : comm_(c) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &size_);
+}
+
+void Comm::barrier() const {
+  MPI_Barrier(comm_);
+}
+
+std::vector<double> Comm::gather_all(double v) const {
+  std::vector<double> all(size_);
+  MPI_Allgather(&v, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
+  return all;
+}
+
+double Comm::sum_in_rank_order(double partial) const {
+  if (size_ == 1) return partial;
+  double s = 0;
+  for (double v : gather_all(partial)) s += v;
+  return s;
+}
+
+double Comm::min(double v) const {
+  double r = v;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MIN, comm_);
+  return r;
+}
+
+double Comm::max(double v) const {
+  double r = v;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return r;
+}
+
+long long Comm::sum(long long v) const {
+  long long r = v;
+  MPI_Allreduce(&v, &r, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  return r;
+}
+
+}  // namespace uwb::par

@@ -1,0 +1,42 @@
+#pragma once
+// The MPI communicator of a distributed run, with the few collectives the solvers need. Sums
+// that feed the physics go through sum_in_rank_order: every rank adds the partial sums in the
+// same order, so all ranks hold the same bits and a run repeats itself exactly.
+#include <mpi.h>
+
+#include <vector>
+
+namespace uwb::par {
+
+/// Initialises MPI once (with thread support for the cell loops) if the program has not, and
+/// finalises it at exit.
+void ensure_mpi();
+
+class Comm {
+ public:
+  /// MPI_COMM_WORLD (initialising MPI if needed).
+  static Comm world();
+  /// This process alone.
+  static Comm self();
+  explicit Comm(MPI_Comm c);
+
+  MPI_Comm raw() const { return comm_; }
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool root() const { return rank_ == 0; }
+  void barrier() const;
+
+  /// The sum of every rank's `partial`, added in rank order (identical bits on every rank).
+  double sum_in_rank_order(double partial) const;
+  double min(double v) const;
+  double max(double v) const;
+  long long sum(long long v) const;
+  /// Every rank's value, in rank order.
+  std::vector<double> gather_all(double v) const;
+
+ private:
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+};
+
+}  // namespace uwb::par

@@ -1,0 +1,106 @@
+#include "uwblast/parallel/transfer.hpp"
+
+#include <fmt/format.h>
+
+#include <cstring>
+
+#include "uwblast/core/error.hpp"
+
+namespace uwb::par {
+
+namespace {
+constexpr int kTag = 7101;
+
+// Rows of `box` (x fastest) between a storage array and a packed buffer.
+void copy_rows(const IndexBox& box, const IndexBox& storage, std::size_t cell_bytes,
+               const char* from, char* to, bool pack) {
+  const std::size_t row = std::size_t(box.n(0)) * cell_bytes;
+  std::size_t packed = 0;
+  for (int k = box.lo[2]; k < box.hi[2]; ++k)
+    for (int j = box.lo[1]; j < box.hi[1]; ++j, packed += row) {
+      const std::size_t at = storage.offset(box.lo[0], j, k) * cell_bytes;
+      if (pack)
+        std::memcpy(to + packed, from + at, row);
+      else
+        std::memcpy(to + at, from + packed, row);
+    }
+}
+}  // namespace
+
+std::string IndexBox::str() const {
+  return fmt::format("[{}, {}) x [{}, {}) x [{}, {})", lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]);
+}
+
+BoxTransfer::BoxTransfer(const Comm& comm, std::vector<IndexBox> sources,
+                         std::vector<IndexBox> needs)
+    : comm_(comm) {
+  const int n = comm.size(), me = comm.rank();
+  if (int(sources.size()) != n || int(needs.size()) != n)
+    throw Error(fmt::format("transfer: {} source and {} target boxes for {} ranks", sources.size(),
+                            needs.size(), n));
+  for (int q = 0; q < n; ++q) {
+    if (q == me) continue;
+    const IndexBox s = sources[me].intersect(needs[q]), r = needs[me].intersect(sources[q]);
+    if (!s.empty()) send_.push_back({q, s});
+    if (!r.empty()) recv_.push_back({q, r});
+  }
+  self_ = sources[me].intersect(needs[me]);
+}
+
+std::size_t BoxTransfer::cells_sent() const {
+  std::size_t c = 0;
+  for (auto& p : send_) c += p.cells.cells();
+  return c;
+}
+
+std::size_t BoxTransfer::cells_received() const {
+  std::size_t c = 0;
+  for (auto& p : recv_) c += p.cells.cells();
+  return c;
+}
+
+void BoxTransfer::run_bytes(const void* src_v, const IndexBox& src_storage, void* dst_v,
+                            const IndexBox& dst_storage, std::size_t cell_bytes) const {
+  const char* src = static_cast<const char*>(src_v);
+  char* dst = static_cast<char*>(dst_v);
+  std::vector<std::vector<char>> in(recv_.size()), out(send_.size());
+  std::vector<MPI_Request> req;
+  req.reserve(recv_.size() + send_.size());
+  for (std::size_t i = 0; i < recv_.size(); ++i) {
+    in[i].resize(recv_[i].cells.cells() * cell_bytes);
+    req.emplace_back();
+    MPI_Irecv(in[i].data(), int(in[i].size()), MPI_BYTE, recv_[i].peer, kTag, comm_.raw(),
+              &req.back());
+  }
+  for (std::size_t i = 0; i < send_.size(); ++i) {
+    out[i].resize(send_[i].cells.cells() * cell_bytes);
+    copy_rows(send_[i].cells, src_storage, cell_bytes, src, out[i].data(), true);
+    req.emplace_back();
+    MPI_Isend(out[i].data(), int(out[i].size()), MPI_BYTE, send_[i].peer, kTag, comm_.raw(),
+              &req.back());
+  }
+  // The rank's own part, unless source and target are one array (a halo: already in place).
+  if (!self_.empty() && !(src == dst && src_storage == dst_storage)) {
+    std::vector<char> mine(self_.cells() * cell_bytes);
+    copy_rows(self_, src_storage, cell_bytes, src, mine.data(), true);
+    copy_rows(self_, dst_storage, cell_bytes, mine.data(), dst, false);
+  }
+  MPI_Waitall(int(req.size()), req.data(), MPI_STATUSES_IGNORE);
+  for (std::size_t i = 0; i < recv_.size(); ++i)
+    copy_rows(recv_[i].cells, dst_storage, cell_bytes, in[i].data(), dst, false);
+}
+
+namespace {
+std::vector<IndexBox> grown_boxes(const Decomposition& d, int ghost) {
+  std::vector<IndexBox> g;
+  for (auto& b : d.boxes()) g.push_back(b.empty() ? b : b.grown(ghost, d.global()));
+  return g;
+}
+}  // namespace
+
+Halo::Halo(const Comm& comm, const Decomposition& d, int ghost)
+    : owned_(d.box(comm.rank())),
+      stored_(owned_.empty() ? owned_ : owned_.grown(ghost, d.global())),
+      transfer_(comm, d.boxes(), grown_boxes(d, ghost)) {}
+
+}  // namespace uwb::par
