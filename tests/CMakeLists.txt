@@ -1,7 +1,7 @@
 # Unit tests (GoogleTest) per library, plus the fast verification cases through the CLI.
 add_executable(uwblast_tests test_config.cpp test_output.cpp test_validation.cpp test_blast_parts.cpp
                              test_checkpoint.cpp test_parallel_for.cpp test_survive.cpp
-                             test_charge_burn.cpp)
+                             test_charge_burn.cpp test_field_inputs.cpp)
 target_link_libraries(uwblast_tests PRIVATE uwblast_scenario GTest::gtest_main)
 target_compile_definitions(uwblast_tests PRIVATE UWBLAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(uwblast_tests DISCOVERY_TIMEOUT 60)

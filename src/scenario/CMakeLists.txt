@@ -1,7 +1,8 @@
-# The case kinds (one NAME_case.cpp each, listed in registry.cpp) and the blast's builders
-# (blast/): they compose the physics libraries' sections and models into runs.
+# The case kinds (one NAME_case.cpp each, listed in registry.cpp), the blast's builders (blast/)
+# and the field bench's design inputs (field/): they compose the physics libraries' sections and
+# models into runs.
 file(GLOB UWBLAST_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/blast/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/blast/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/field/*.cpp)
 add_library(uwblast_scenario ${UWBLAST_SCENARIO_SOURCES})
 target_include_directories(uwblast_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(uwblast_scenario PUBLIC uwblast_core uwblast_cfddem uwblast_analysis)
