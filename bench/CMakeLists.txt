@@ -4,3 +4,6 @@ target_link_libraries(uwblast_dem_bench PRIVATE uwblast_dem benchmark::benchmark
 # The contact geometry of one flat-faced block pair beside the 8-sphere clump's 64 sphere pairs.
 add_executable(uwblast_block_contact_bench block_contact_bench.cpp)
 target_link_libraries(uwblast_block_contact_bench PRIVATE uwblast_dem benchmark::benchmark)
+# The field grid's decomposition planned for 1 to 1024 ranks: work balance and halo sizes.
+add_executable(uwblast_halo_plan halo_plan.cpp)
+target_link_libraries(uwblast_halo_plan PRIVATE uwblast_parallel)

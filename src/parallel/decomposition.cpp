@@ -115,7 +115,7 @@ void geom_multi(void* data, int, int, int n, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR lids, 
 }
 
 // Each tile's part on this rank, by Zoltan's RCB (rectilinear cuts: every part is a box).
-std::vector<std::pair<unsigned, int>> rcb_parts(const Comm& comm, LocalTiles& l) {
+std::vector<std::pair<unsigned, int>> rcb_parts(const Comm& comm, LocalTiles& l, int nparts) {
   static bool initialised = false;
   if (!initialised) {
     float ver = 0;
@@ -123,7 +123,7 @@ std::vector<std::pair<unsigned, int>> rcb_parts(const Comm& comm, LocalTiles& l)
     initialised = true;
   }
   Zoltan_Struct* zz = Zoltan_Create(comm.raw());
-  const std::string parts = std::to_string(comm.size());
+  const std::string parts = std::to_string(nparts);
   for (auto [k, v] : {std::pair{"DEBUG_LEVEL", "0"},
                       {"LB_METHOD", "RCB"},
                       {"NUM_GID_ENTRIES", "1"},
@@ -159,9 +159,10 @@ std::vector<std::pair<unsigned, int>> rcb_parts(const Comm& comm, LocalTiles& l)
 Decomposition partition(const Comm& comm, const Decomposition& current,
                         const std::vector<double>& own_cell_work, PartitionOptions opt) {
   const IndexBox& g = current.global();
-  const int nr = comm.size();
-  if (current.ranks() != nr)
-    throw Error(fmt::format("partition: a decomposition of {} ranks on {}", current.ranks(), nr));
+  if (current.ranks() != comm.size())
+    throw Error(
+        fmt::format("partition: a decomposition of {} ranks on {}", current.ranks(), comm.size()));
+  const int nr = opt.parts > 0 ? opt.parts : comm.size();
   // Tiles of about 1e5 in all by default: enough freedom for the cuts, little for Zoltan.
   int edge = opt.tile > 0 ? opt.tile : std::max(1, int(std::cbrt(double(g.cells()) / 1e5)));
   const Tiles t(g, edge);
@@ -173,12 +174,13 @@ Decomposition partition(const Comm& comm, const Decomposition& current,
   LocalTiles l = local_tiles(t, current.box(comm.rank()), own_cell_work);
   // Every rank learns every tile's part, and builds the same boxes from them.
   std::vector<int> mine;
-  for (auto [id, part] : rcb_parts(comm, l)) mine.push_back(int(id)), mine.push_back(part);
+  for (auto [id, part] : rcb_parts(comm, l, nr)) mine.push_back(int(id)), mine.push_back(part);
   int count = int(mine.size());
-  std::vector<int> counts(nr), displ(nr, 0);
+  const int np = comm.size();
+  std::vector<int> counts(np), displ(np, 0);
   MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm.raw());
-  for (int r = 1; r < nr; ++r) displ[r] = displ[r - 1] + counts[r - 1];
-  std::vector<int> all(displ[nr - 1] + counts[nr - 1]);
+  for (int r = 1; r < np; ++r) displ[r] = displ[r - 1] + counts[r - 1];
+  std::vector<int> all(displ[np - 1] + counts[np - 1]);
   MPI_Allgatherv(mine.data(), count, MPI_INT, all.data(), counts.data(), displ.data(), MPI_INT,
                  comm.raw());
   if ((long long)all.size() != 2 * t.count())

@@ -113,6 +113,16 @@ TEST(Partition, TilesCoarsenTheCuts) {
     for (int a = 0; a < 3; ++a) EXPECT_EQ(b.lo[a] % 4, 0) << b.str();
 }
 
+TEST(Partition, PlansMoreBoxesThanRanks) {
+  const Comm c = Comm::world();
+  const IndexBox g = IndexBox::of_size(48, 24, 20);
+  PartitionOptions o;
+  o.parts = 7;
+  const Decomposition d = partition(c, Decomposition::on_root(g, c.size()), {}, o);
+  ASSERT_EQ(d.ranks(), 7);
+  expect_tiles_the_grid(d);
+}
+
 namespace {
 double code(int i, int j, int k) {
   return i + 1000.0 * j + 1e6 * k;

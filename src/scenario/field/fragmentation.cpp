@@ -31,8 +31,8 @@ RosinRammler kuz_ram(const BlastDesign& d) {
                         std::pow(115 / d.relative_weight_strength, 19.0 / 20.0);
   rr.x50 = x50_cm / 100;
   const double B = d.burden, D_mm = d.hole_diameter * 1e3;
-  rr.n = (2.2 - 14 * B / D_mm) * std::sqrt((1 + d.spacing / B) / 2) *
-         (1 - d.drill_deviation / B) * (d.charge_length / d.bench_height);
+  rr.n = (2.2 - 14 * B / D_mm) * std::sqrt((1 + d.spacing / B) / 2) * (1 - d.drill_deviation / B) *
+         (d.charge_length / d.bench_height);
   if (!(rr.n > 0))
     throw Error(fmt::format(
         "Kuz-Ram: uniformity index n = {:.3g} <= 0: the burden {:.3g} m is too large for a "

@@ -30,13 +30,16 @@ class Decomposition {
 };
 
 struct PartitionOptions {
-  int tile = 0;  // edge of the cubic tiles the cuts run between, in cells; 0: from the grid size
+  int tile = 0;   // edge of the cubic tiles the cuts run between, in cells; 0: from the grid size
+  int parts = 0;  // boxes to cut; 0: one per rank of the communicator (a run's decomposition);
+                  // more: a plan for a larger machine (docs/performance.md's halo sizes)
 };
 
-/// A new decomposition of `current.global()` into one box per rank of `comm` with about equal
-/// work. Every rank passes the work of the cells it owns in `current` (its box, x fastest; an
-/// empty vector: one unit per cell). Collective. A rank count above the tile count, or a weight
-/// distribution that leaves a rank no tile, is an Error that says so.
+/// A new decomposition of `current.global()` into one box per rank of `comm` (or
+/// `options.parts` boxes) with about equal work. Every rank passes the work of the cells it owns in
+/// `current` (its box, x fastest; an empty vector: one unit per cell). Collective. A rank count
+/// above the tile count, or a weight distribution that leaves a rank no tile, is an Error that says
+/// so.
 Decomposition partition(const Comm& comm, const Decomposition& current,
                         const std::vector<double>& own_cell_work, PartitionOptions options = {});
 
