@@ -13,5 +13,8 @@ case "$flavour" in
 esac
 target=(); [ "$flavour" = fuzz ] && target=(--target uwblast_fuzz_case_loader)
 gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
+# UWBLAST_UNITY=1 (the test command): unity batches of 8 sources, parsing the shared headers once
+# a batch (the ASan build: 11.4 instead of 17.8 CPU minutes); a developer's folder stays per file.
+[ "${UWBLAST_UNITY:-0}" = 1 ] && args+=(-DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8)
 [ -f "$dir/CMakeCache.txt" ] || cmake -S . -B "$dir" "${gen[@]}" "${args[@]}" >/dev/null
 cmake --build "$dir" -j "$(nproc)" "${target[@]}"

@@ -5,6 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 bash scripts/install-deps.sh
+# Fresh build folders are configured as unity builds (about a third less compile time; see
+# scripts/build.sh); folders configured before keep their setting.
+export UWBLAST_UNITY=1
 bash scripts/build.sh release
 # Label known_failure: checks that fail today and are tracked in an open issue (see tests/CMakeLists.txt).
 (cd build && ctest --output-on-failure -j "$(nproc)" --timeout 900 -LE known_failure)

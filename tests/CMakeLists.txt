@@ -5,6 +5,8 @@ add_executable(uwblast_tests test_config.cpp test_output.cpp test_validation.cpp
 target_link_libraries(uwblast_tests PRIVATE uwblast_scenario GTest::gtest_main)
 target_compile_definitions(uwblast_tests PRIVATE UWBLAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(uwblast_tests DISCOVERY_TIMEOUT 60)
+# Unity builds (scripts/build.sh, UWBLAST_UNITY=1): its file-local helpers share names.
+set_source_files_properties(test_survive.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 set(UWB $<TARGET_FILE:uwblast>)
 add_test(NAME cli.check_bad_case COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}

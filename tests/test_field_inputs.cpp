@@ -10,19 +10,19 @@
 #include "uwblast/scenario/field/explosive.hpp"
 #include "uwblast/scenario/field/fragmentation.hpp"
 
-using namespace uwb;
-using namespace uwb::scenario::field;
+using uwb::Error;
+namespace fld = uwb::scenario::field;  // qualified: unity builds merge test files
 
 TEST(Explosive, ByNameWithItsStrength) {
-  const Explosive& anfo = explosive("anfo");
+  const fld::Explosive& anfo = fld::explosive("anfo");
   EXPECT_TRUE(anfo.detonates);
   EXPECT_DOUBLE_EQ(anfo.relative_weight_strength(), 100);
-  EXPECT_FALSE(explosive("black_powder").detonates);  // it burns (Vieille)
+  EXPECT_FALSE(fld::explosive("black_powder").detonates);  // it burns (Vieille)
   // 1 kg of ANFO has the heat of 3.8 / 4.184 kg of TNT.
   EXPECT_NEAR(anfo.tnt_equivalent(1.0), 0.908, 1e-3);
-  EXPECT_LT(explosive("emulsion").relative_weight_strength(), 100);
+  EXPECT_LT(fld::explosive("emulsion").relative_weight_strength(), 100);
   try {
-    explosive("dynamite");
+    fld::explosive("dynamite");
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("anfo, emulsion"), std::string::npos) << e.what();
@@ -31,12 +31,12 @@ TEST(Explosive, ByNameWithItsStrength) {
 
 TEST(ColeBubble, RadiusAndPeriodOfOneKilogramOfTnt) {
   // 1 kg at 10 m: R = 3.38 (1 / 20.1)^(1/3) = 1.243 m, T = 2.11 / 20.1^(5/6) = 0.1731 s.
-  const BubbleSize b = cole_bubble(1.0, 10.0);
+  const fld::BubbleSize b = fld::cole_bubble(1.0, 10.0);
   EXPECT_NEAR(b.max_radius, 1.243, 1e-3);
   EXPECT_NEAR(b.period, 0.1731, 1e-4);
   // Deeper, smaller and faster; twice the charge, 2^(1/3) the radius.
-  EXPECT_LT(cole_bubble(1.0, 30.0).max_radius, b.max_radius);
-  EXPECT_NEAR(cole_bubble(2.0, 10.0).max_radius / b.max_radius, std::cbrt(2.0), 1e-12);
+  EXPECT_LT(fld::cole_bubble(1.0, 30.0).max_radius, b.max_radius);
+  EXPECT_NEAR(fld::cole_bubble(2.0, 10.0).max_radius / b.max_radius, std::cbrt(2.0), 1e-12);
 }
 
 TEST(ColeBubble, PeriodAgreesWithRayleighCollapse) {
@@ -46,7 +46,7 @@ TEST(ColeBubble, PeriodAgreesWithRayleighCollapse) {
   const double g = 9.81;
   for (double W : {0.01, 1.0, 100.0})
     for (double H : {1.0, 8.0, 40.0}) {
-      const BubbleSize b = cole_bubble(W, H);
+      const fld::BubbleSize b = fld::cole_bubble(W, H);
       const double rayleigh = 2 * 0.915 * b.max_radius / std::sqrt(g * (H + 10.1));
       EXPECT_GT(b.period / rayleigh, 1.0);
       EXPECT_LT(b.period / rayleigh, 1.10) << W << " kg at " << H << " m";
@@ -58,22 +58,22 @@ TEST(KuzRam, MedianAndUniformityOfAQuarryDesign) {
   // A 7: K = 41 / 112.5 = 0.364 kg/m^3;
   // x50 = 7 K^-0.8 41^(1/6) 1.15^0.95 cm = 7 x 2.245 x 1.857 x 1.142 = 33.3 cm;
   // n = (2.2 - 14 x 3 / 89) sqrt(1.125) (1 - 0.1) (0.8) = 1.728 x 1.0607 x 0.72 = 1.320.
-  BlastDesign d{3.0, 3.75, 10.0, 0.089, 8.0, 0.3, 41.0, 7.0, 100.0};
-  const RosinRammler rr = kuz_ram(d);
-  EXPECT_NEAR(powder_factor(d), 0.3644, 1e-4);
+  fld::BlastDesign d{3.0, 3.75, 10.0, 0.089, 8.0, 0.3, 41.0, 7.0, 100.0};
+  const fld::RosinRammler rr = fld::kuz_ram(d);
+  EXPECT_NEAR(fld::powder_factor(d), 0.3644, 1e-4);
   EXPECT_NEAR(rr.x50, 0.333, 0.002);
   EXPECT_NEAR(rr.n, 1.320, 0.002);
   // More powder, finer rock: x50 ~ K^-0.8 at a fixed charge.
-  BlastDesign tight = d;
+  fld::BlastDesign tight = d;
   tight.burden = 2.5;
-  EXPECT_NEAR(kuz_ram(tight).x50 / rr.x50, std::pow(2.5 / 3.0, 0.8), 1e-9);
-  BlastDesign wide = d;
+  EXPECT_NEAR(fld::kuz_ram(tight).x50 / rr.x50, std::pow(2.5 / 3.0, 0.8), 1e-9);
+  fld::BlastDesign wide = d;
   wide.burden = 20;
-  EXPECT_THROW(kuz_ram(wide), Error);  // n <= 0: out of the model
+  EXPECT_THROW(fld::kuz_ram(wide), Error);  // n <= 0: out of the model
 }
 
 TEST(RosinRammler, PassingCurveAndItsInverse) {
-  const RosinRammler rr{0.2, 1.4};
+  const fld::RosinRammler rr{0.2, 1.4};
   EXPECT_DOUBLE_EQ(rr.passing(0.2), 0.5);
   for (double p : {0.1, 0.5, 0.8, 0.99}) EXPECT_NEAR(rr.passing(rr.size_passing(p)), p, 1e-12);
 }
@@ -81,12 +81,12 @@ TEST(RosinRammler, PassingCurveAndItsInverse) {
 TEST(RosinRammler, SamplesFollowTheTruncatedCurve) {
   // Kolmogorov-Smirnov: the sample's CDF within 1.63 / sqrt(N) of the truncated curve (the 1 %
   // critical value), and the same seed gives the same sizes.
-  const RosinRammler rr{0.2, 1.4};
+  const fld::RosinRammler rr{0.2, 1.4};
   const double lo = 0.1, hi = 0.4;
   const std::size_t N = 20000;
-  std::vector<double> x = sample_sizes(rr, lo, hi, N, 7);
-  EXPECT_EQ(x, sample_sizes(rr, lo, hi, N, 7));
-  EXPECT_NE(x, sample_sizes(rr, lo, hi, N, 8));
+  std::vector<double> x = fld::sample_sizes(rr, lo, hi, N, 7);
+  EXPECT_EQ(x, fld::sample_sizes(rr, lo, hi, N, 7));
+  EXPECT_NE(x, fld::sample_sizes(rr, lo, hi, N, 8));
   std::sort(x.begin(), x.end());
   EXPECT_GE(x.front(), lo);
   EXPECT_LE(x.back(), hi);

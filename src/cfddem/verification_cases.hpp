@@ -6,6 +6,9 @@
 
 namespace uwb::cfddem {
 
+// The water and the blocks of the cases (the study's: water at 20 C, mortar of 2100 kg/m^3).
+inline constexpr double kRhoWater = 998, kMuWater = 1e-3, kRhoBlock = 2100, kGravity = 9.81;
+
 // Cases computed with the coupling library and prescribed flows (verify_prescribed.cpp).
 std::vector<validation::Check> fluid_fraction_checks();
 std::vector<validation::Check> pressure_gradient_prescribed_checks();

@@ -16,29 +16,29 @@
 
 #include <algorithm>
 #include <array>
-#include <memory>
 #include <cmath>
+#include <memory>
 
-#include "verification_cases.hpp"
 #include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
 #include "uwblast/coupling/coupler.hpp"
 #include "uwblast/coupling/prescribed.hpp"
 #include "uwblast/dem/fill.hpp"
 #include "uwblast/dem/system.hpp"
+#include "verification_cases.hpp"
 
 namespace uwb::cfddem {
 
 using validation::Check;
 
 namespace {
-const double kRho = 998, kMu = 1e-3, kRhoP = 2100, kD = 0.01, kG = 9.81;
+const double kD = 0.01;
 
 double ergun_umf(double eps) {
   // 150 mu (1-e)^2 U/(e^3 d^2) + 1.75 rho (1-e) U^2/(e^3 d) = (1-e)(rho_p - rho) g
-  const double a = 1.75 * kRho * (1 - eps) / (eps * eps * eps * kD);
-  const double b = 150 * kMu * (1 - eps) * (1 - eps) / (eps * eps * eps * kD * kD);
-  const double c = -(1 - eps) * (kRhoP - kRho) * kG;
+  const double a = 1.75 * kRhoWater * (1 - eps) / (eps * eps * eps * kD);
+  const double b = 150 * kMuWater * (1 - eps) * (1 - eps) / (eps * eps * eps * kD * kD);
+  const double c = -(1 - eps) * (kRhoBlock - kRhoWater) * kGravity;
   return (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a);
 }
 
@@ -57,7 +57,7 @@ struct Column {
   std::vector<double> volume, diameter;
   double dp_dynamic = 0;  // p(bottom) - p(top) - rho g L, Pa
   Column(uwb::Grid g, coupling::CouplingOptions o)
-      : grid(std::move(g)), flow(grid, kRho, kMu), coupler(grid, {}, o) {}
+      : grid(std::move(g)), flow(grid, kRhoWater, kMuWater), coupler(grid, {}, o) {}
 
   // Exchange at superficial velocity U; the pressure follows from the blocks' force on the fluid.
   void exchange(const dem::System& s, double U, double dt, bool first) {
@@ -77,14 +77,14 @@ struct Column {
             fz += (coupler.sz()[c] - coupler.drag_k()[c] * flow.uz[c]) * grid.volume(i, j, k);
             ev += coupler.eps()[c] * grid.volume(i, j, k);
           }
-        const double dpdz = fz / ev - kRho * kG;
+        const double dpdz = fz / ev - kRhoWater * kGravity;
         const double h = grid.width(2, k);
         const double pc = p_top - 0.5 * h * dpdz;  // cell centre, integrating down from the face
         for (int j = 0; j < grid.ny(); ++j)
           for (int i = 0; i < grid.nx(); ++i) flow.p[grid.index(i, j, k)] = pc;
         p_top -= h * dpdz;
       }
-      dp_dynamic = p_top - kRho * kG * (grid.hi().z - grid.lo().z);
+      dp_dynamic = p_top - kRhoWater * kGravity * (grid.hi().z - grid.lo().z);
     }
   }
 };
@@ -143,7 +143,7 @@ PouredBed pour_bed(const FluidizationRig& rig, double dt_c) {
   dem::Interaction wall = bed.rough;
   wall.friction = rig.wall_friction, wall.rolling_friction = 0;
   s.set_interaction(sphere_mat, wall_mat, wall);
-  s.add_template(dem::Template::sphere("sphere", 0.5 * kD, kRhoP, sphere_mat));
+  s.add_template(dem::Template::sphere("sphere", 0.5 * kD, kRhoBlock, sphere_mat));
   s.add_wall(dem::Wall::box("column", {0, 0, 0}, {W, W, H + 0.4}, true, wall_mat));
   dem::RandomFill rf;
   rf.count = rig.spheres, rf.lo = {0.0051, 0.0051, 0.0051};
@@ -255,7 +255,8 @@ FluidizationResult run_fluidization(const FluidizationRig& rig) {
   }
   r.umf_ergun = ergun_umf(r.eps_bulk);
   double weight = 0;  // buoyant weight of the bed
-  for (std::size_t b = 0; b < s.num_clumps(); ++b) weight += (s.mass()[b] - kRho * vp) * kG;
+  for (std::size_t b = 0; b < s.num_clumps(); ++b)
+    weight += (s.mass()[b] - kRhoWater * vp) * kGravity;
   r.plateau_dp = weight / (W * W);
 
   std::vector<Sample> samples;

@@ -16,13 +16,12 @@ namespace uwb::cfddem {
 using validation::Check;
 
 namespace {
-const double kRhoWater = 998, kMuWater = 1e-3, kRhoBlock = 2100, kBlockVolume = 1e-6;
-const double kG = 9.81;
+const double kBlockVolume = 1e-6;
 
 // Terminal slip speed of the force balance (rho_p - rho) V g = beta(w) w, by bisection.
 double terminal_speed(const coupling::DragLaw& law, double eps) {
   const double d = std::cbrt(6 * kBlockVolume / M_PI);
-  const double weight = (kRhoBlock - kRhoWater) * kBlockVolume * kG;
+  const double weight = (kRhoBlock - kRhoWater) * kBlockVolume * kGravity;
   double lo = 0, hi = 10;
   for (int i = 0; i < 200; ++i) {
     const double w = 0.5 * (lo + hi);
@@ -58,8 +57,9 @@ std::vector<Check> still_water_checks() {
       c.exchange(p, flow.view(*fl), 1e-4);
       if (n == 19)
         for (std::size_t b = 0; b < 27; ++b)
-          worst = std::max(worst, norm(c.force(b) - Vec3{0, 0, kRhoWater * kG * kBlockVolume}) /
-                                      (kRhoWater * kG * kBlockVolume));
+          worst =
+              std::max(worst, norm(c.force(b) - Vec3{0, 0, kRhoWater * kGravity * kBlockVolume}) /
+                                  (kRhoWater * kGravity * kBlockVolume));
       put_sources(c, *fl);
       fl->step(1e-4);
     }
@@ -162,7 +162,7 @@ std::vector<Check> added_mass_checks() {
   const double m_eff = m + 0.5 * kRhoWater * kBlockVolume;
   auto accel = [&](double v) {
     const double beta = law->beta({d, kBlockVolume, kRhoWater, kMuWater, eps, {0, 0, v}});
-    return ((kRhoBlock - kRhoWater) * kBlockVolume * kG - beta * v) / m_eff;
+    return ((kRhoBlock - kRhoWater) * kBlockVolume * kGravity - beta * v) / m_eff;
   };
   std::vector<Check> out;
   double v = 0, t = 0;

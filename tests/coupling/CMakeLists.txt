@@ -4,3 +4,4 @@ add_executable(uwblast_coupling_tests test_kernel.cpp test_interpolation.cpp tes
                test_case_section.cpp)
 target_link_libraries(uwblast_coupling_tests PRIVATE uwblast_coupling GTest::gtest_main)
 gtest_discover_tests(uwblast_coupling_tests DISCOVERY_TIMEOUT 60)
+set_source_files_properties(test_added_mass.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)  # unity

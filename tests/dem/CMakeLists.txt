@@ -4,6 +4,9 @@ add_executable(uwblast_dem_tests test_dem.cpp test_dem_io.cpp test_sleep.cpp tes
                                  test_blocks.cpp test_bonds.cpp)
 target_link_libraries(uwblast_dem_tests PRIVATE uwblast_dem GTest::gtest_main OpenMP::OpenMP_CXX)
 gtest_discover_tests(uwblast_dem_tests DISCOVERY_TIMEOUT 60)
+# Unity builds (scripts/build.sh, UWBLAST_UNITY=1): these files' file-local helpers share names.
+set_source_files_properties(test_blocks.cpp test_bonds.cpp test_dem_checkpoint.cpp PROPERTIES
+                            SKIP_UNITY_BUILD_INCLUSION ON)
 # The slow verification case (not in `validate --fast`): the 1331-block stack at rest.
 add_test(NAME validate.dem.stack_at_rest COMMAND ${UWB} validate --only dem.stack_at_rest)
 set_tests_properties(validate.dem.stack_at_rest PROPERTIES LABELS slow TIMEOUT 1800)
