@@ -27,10 +27,6 @@ void copy_rows(const IndexBox& box, const IndexBox& storage, std::size_t cell_by
 }
 }  // namespace
 
-std::string IndexBox::str() const {
-  return fmt::format("[{}, {}) x [{}, {}) x [{}, {})", lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]);
-}
-
 BoxTransfer::BoxTransfer(const Comm& comm, std::vector<IndexBox> sources,
                          std::vector<IndexBox> needs)
     : comm_(comm) {
