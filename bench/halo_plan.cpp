@@ -36,8 +36,8 @@ int main(int argc, char** argv) {
   };
   double total = work_in(g);
   fmt::print(
-      "| ranks | tile | work imbalance | max cells | max fluid ghosts / cells | "
-      "max pile cells | max DEM ghost pile cells / pile cells |\n|---|---|---|---|---|---|---|\n");
+      "| ranks | work imbalance | max cells | max fluid ghosts / cells | "
+      "max pile cells | max DEM ghost pile cells / pile cells |\n|---|---|---|---|---|---|\n");
   for (int parts : {1, 2, 4, 8, 16, 64, 256, 1024}) {
     PartitionOptions o;
     o.parts = parts;
@@ -56,8 +56,7 @@ int main(int argc, char** argv) {
         dem_ratio = std::max(dem_ratio, ghost_pile / double(own_pile));
       }
     }
-    fmt::print("| {} | {} | {:.3f} | {} | {:.3f} | {} | {:.2f} |\n", parts,
-               std::max(1, int(std::cbrt(double(g.cells()) / 1e5))), wmax / (total / parts), cmax,
+    fmt::print("| {} | {:.3f} | {} | {:.3f} | {} | {:.2f} |\n", parts, wmax / (total / parts), cmax,
                ghost_ratio, pmax, dem_ratio);
   }
   return 0;

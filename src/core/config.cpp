@@ -19,7 +19,10 @@ std::string Diagnostic::format() const {
 namespace {
 std::string join_diags(const std::vector<Diagnostic>& d) {
   std::string r;
-  for (auto& x : d) r += (r.empty() ? "" : "\n") + x.format();
+  for (auto& x : d) {
+    if (!r.empty()) r += '\n';  // appended, not "\n" + s: GCC 12 warns falsely on that (-Wrestrict)
+    r += x.format();
+  }
   return r;
 }
 
