@@ -16,6 +16,7 @@
 #include "uwblast/core/log.hpp"
 #include "uwblast/core/output.hpp"
 #include "uwblast/core/run_control.hpp"
+#include "uwblast/parallel/comm.hpp"
 #include "uwblast/scenario/kind.hpp"
 #include "uwblast/scenario/restart.hpp"
 #include "uwblast/scenario/sweep.hpp"
@@ -55,21 +56,16 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
 
 // More than one MPI rank would run whole copies of the case into one folder: refuse it until
 // the distributed runs exist. The launchers' environment tells (Open MPI, MPICH/Hydra, Slurm).
-void refuse_several_ranks() {
-  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"}) {
-    const char* v = std::getenv(var);
-    if (v && std::atoi(v) > 1)
-      throw Error(fmt::format(
-          "uwblast runs on one process (with --threads for the cores) but was started as {} MPI "
-          "ranks ({}={}): every rank would run the whole case into the same folder. Run it "
-          "without mpirun.",
-          v, var, v));
-  }
+// The MPI ranks of a run (one without mpirun); the ranks but the first write only errors.
+par::Comm run_ranks() {
+  par::Comm world = par::Comm::world();
+  if (!world.root()) log::set_level(log::Level::Error);
+  return world;
 }
 
 // After a run: print the summary; a stopped run says how to go on.
 int finish_run(const scenario::RunContext& ctx, const nlohmann::json& s) {
-  std::printf("%s\n", s.dump(2).c_str());
+  if (ctx.comm.root()) std::printf("%s\n", s.dump(2).c_str());
   if (const int sig = run_control::stop_signal()) {
     const bool ck = fs::exists(ctx.out_dir / scenario::kCheckpointFile);
     log::error("the run was stopped by {}: {}/summary.json has status \"stopped\"{}",
@@ -99,7 +95,7 @@ int cmd_run(const std::string& path, std::string out, const std::vector<std::str
   }
   if (out.empty()) out = fs::path(path).stem().string();
   omp_set_num_threads(threads);
-  scenario::RunContext ctx{out, threads, force, {}, {}};
+  scenario::RunContext ctx{out, threads, force, {}, {}, run_ranks()};
   log::info("uwblast {}: running {} (kind {}) with {} thread(s) into {}/", kVersion, path,
             c.kind->name, threads, out);
   run_control::install_signal_handlers();
@@ -130,7 +126,7 @@ int cmd_resume(const std::string& dir, int threads) {
         "to the run that never stopped",
         threads, saved);
   omp_set_num_threads(threads);
-  scenario::RunContext ctx{dir, threads, false, ck, {}};
+  scenario::RunContext ctx{dir, threads, false, ck, {}, run_ranks()};
   log::info("uwblast {}: resuming {} (kind {}, t = {:.6g} s) with {} thread(s)", kVersion, dir,
             c.kind->name, checkpoint::Reader(ck).real("run/time"), threads);
   run_control::install_signal_handlers();
@@ -284,6 +280,8 @@ void add_tool_commands(CLI::App& app, Cli& o) {
 }
 
 int cmd_sweep(Cli& o) {
+  if (par::Comm::world().size() > 1)
+    throw Error("sweep runs its cases one after the other on one rank: run it without mpirun");
   scenario::SweepSpec& sweep = o.sweep;
   split_key_values(o.vary, "--vary", sweep.key, sweep.values);
   if (!o.repeat.empty())
@@ -305,7 +303,6 @@ int cmd_sweep(Cli& o) {
 }
 
 int dispatch(Cli& o) {
-  if (*o.run || *o.swp || *o.resume) refuse_several_ranks();
   if (*o.run) return cmd_run(o.case_path, o.out, o.sets, o.threads, o.force);
   if (*o.resume) return cmd_resume(o.resume_dir, o.resume_threads);
   if (*o.check) return cmd_check(o.case_path, o.sets);
@@ -339,7 +336,14 @@ int main(int argc, char** argv) {
   try {
     return dispatch(o);
   } catch (const std::exception& e) {
-    log::error("{}", e.what());
-    return 1;
+    const par::Comm world = par::Comm::world();
+    if (world.size() == 1) {
+      log::error("{}", e.what());
+      return 1;
+    }
+    // One rank's error would leave the others waiting in a collective: stop them all.
+    log::error("rank {} of {}: {}", world.rank(), world.size(), e.what());
+    MPI_Abort(world.raw(), 1);
   }
+  return 1;
 }

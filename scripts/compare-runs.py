@@ -1,13 +1,18 @@
 #!/usr/bin/env python3
 """Compare two run folders for an exact restart: every summary.json physics key (the cost and
 wall-clock keys left out) and every data file (series, snapshots, blocks, VTK) byte for byte.
-Prints the comparison; exit 1 on any difference. Usage: compare-runs.py RUN_A RUN_B"""
+Prints the comparison; exit 1 on any difference. Usage: compare-runs.py RUN_A RUN_B
+
+With --rel TOL (the same case on another MPI rank count, whose sums add in another order): the
+summary's numbers and every value of the series CSVs agree to TOL relative (of the larger
+magnitude; absolute for the keys that are relative errors, *_rel); the other files (VTK pieces)
+are not compared."""
 import json
 import os
 import sys
 
 # Keys that measure the machine or the run's history, not the physics.
-NOT_PHYSICS = {"wall_s", "threads", "warnings", "status", "status_reason", "resumed_at_s",
+NOT_PHYSICS = {"wall_s", "threads", "mpi_ranks", "warnings", "status", "status_reason", "resumed_at_s",
                "case", "uwblast_version", "loop_s", "loop_cpu_s", "loop_wall_s",
                "sphere_steps_per_s", "clump_steps_per_s", "ms_per_step",
                "coupling_s_per_fluid_step", "fluid_s_per_step", "dem_s_per_fluid_step"}
@@ -29,6 +34,57 @@ def data_files(run):
                 if not f.endswith(".tmp"):
                     out.add(os.path.relpath(os.path.join(root, f), run))
     return out
+
+
+def close(x, y, tol):
+    if isinstance(x, (int, float)) and isinstance(y, (int, float)):
+        return abs(x - y) <= tol * max(abs(x), abs(y), 1e-300)
+    if isinstance(x, dict) and isinstance(y, dict):
+        return x.keys() == y.keys() and all(close(x[k], y[k], tol) for k in x)
+    if isinstance(x, list) and isinstance(y, list):
+        return len(x) == len(y) and all(close(u, v, tol) for u, v in zip(x, y))
+    return x == y
+
+
+def series_close(fa, fb, tol):
+    """The first difference of two CSV series beyond tol, or None."""
+    la, lb = open(fa).read().splitlines(), open(fb).read().splitlines()
+    if len(la) != len(lb) or la[:1] != lb[:1]:
+        return f"{len(la)} vs {len(lb)} lines, header {la[:1]} vs {lb[:1]}"
+    for n, (ra, rb) in enumerate(zip(la[1:], lb[1:]), 2):
+        va, vb = [float(v) for v in ra.split(",")], [float(v) for v in rb.split(",")]
+        if not close(va, vb, tol):
+            return f"line {n}: {ra} vs {rb}"
+    return None
+
+
+def main_rel(a, b, tol):
+    bad = 0
+    sa = physics(json.load(open(os.path.join(a, "summary.json"))))
+    sb = physics(json.load(open(os.path.join(b, "summary.json"))))
+    for k in sorted(set(sa) | set(sb)):
+        # A key that is itself a relative error (the water volume's drift, ~1e-9) is round-off:
+        # it differs by TOL absolute, not relative.
+        x, y = sa.get(k), sb.get(k)
+        if k.endswith("_rel") and isinstance(x, float) and isinstance(y, float):
+            ok = abs(x - y) <= tol
+        else:
+            ok = close(x, y, tol)
+        if not ok:
+            bad += 1
+            print(f"summary {k}: {sa.get(k)!r} vs {sb.get(k)!r}")
+    print(f"summary.json: {len(sa)} physics keys, {bad} differ by more than {tol:g}")
+    series = sorted(f for f in data_files(a) | data_files(b)
+                    if f.startswith("series") and f.endswith(".csv"))
+    for f in series:
+        pa, pb = os.path.join(a, f), os.path.join(b, f)
+        why = "missing" if not (os.path.exists(pa) and os.path.exists(pb)) else series_close(pa, pb, tol)
+        if why:
+            bad += 1
+            print(f"series {f}: {why}")
+    print(f"series: {len(series)} compared")
+    print("EQUAL TO %g" % tol if bad == 0 else "DIFFERENT")
+    return 1 if bad else 0
 
 
 def main(a, b):
@@ -56,6 +112,8 @@ def main(a, b):
 
 
 if __name__ == "__main__":
+    if len(sys.argv) == 5 and sys.argv[3] == "--rel":
+        sys.exit(main_rel(sys.argv[1], sys.argv[2], float(sys.argv[4])))
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     sys.exit(main(sys.argv[1], sys.argv[2]))

@@ -76,6 +76,16 @@ foreach(group folders signal blowup fluid mpi check)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/survive_cli.sh ${UWB} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/survive_${group} ${group})
 endforeach()
+# The fluid kind distributed (issue 17): 2 and 3 ranks (3 divides no axis of the grid) against
+# one, to 1e-9; the .pvtr frames opened in ParaView.
+foreach(n 2 3)
+  add_test(NAME mpi.fluid_tank_np${n}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/fluid_ranks_np${n} ${n}
+                   ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml --set fluid.end_time=0.003
+                   --set output.vtk_interval=0.001)
+  set_tests_properties(mpi.fluid_tank_np${n} PROPERTIES LABELS mpi PROCESSORS ${n})
+endforeach()
 # Exact restart (issue 18): stopped at several step boundaries (the settle, the shot's start,
 # its middle, after the late switch), resumed, compared with the run that never stopped.
 function(add_restart_test name script)

@@ -4,7 +4,7 @@
 #   signal   SIGTERM (and SIGINT) during a run: exit 143 (130), a message, status "stopped"
 #   blowup   the DEM probe of issue 18 fails loud; a failed run's summary says "failed"
 #   fluid    a 1 s fluid step cap still resolves the charge bubble
-#   mpi      more than one MPI rank is refused
+#   mpi      more than one MPI rank is refused by the kinds that run on one (all but fluid)
 #   check    `uwblast check` catches the geometry probes of issue 18
 set -uo pipefail
 UWB="$1"; SRC="$2"; WORK="$3"; GROUP="$4"
@@ -77,7 +77,8 @@ mpi)
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
   mpirun --allow-run-as-root -np 2 "$UWB" run "$SRC/cases/bubble.toml" --out m >out.txt 2>err.txt \
     && fail "2 ranks accepted"
-  grep -q "started as 2 MPI ranks" err.txt || fail "no clear message: $(cat err.txt)"
+  grep -q "kind 'bubble' runs on one MPI rank .* this run has 2 ranks" err.txt ||
+    fail "no clear message: $(cat err.txt)"
   [ -e m/summary.json ] && fail "a rank ran the case"
   ;;
 check)

@@ -65,6 +65,7 @@ void CsvSeries::add(const std::vector<double>& row) {
 }
 
 void CsvSeries::flush() const {
+  if (path_.empty()) return;
   std::string s;
   for (std::size_t i = 0; i < columns_.size(); ++i) s += (i ? "," : "") + columns_[i];
   s += '\n';

@@ -141,11 +141,26 @@ void write_boxes(const std::filesystem::path& path, const std::vector<Vec3>& cen
 void write_rectilinear(const std::filesystem::path& path, const std::vector<double>& x,
                        const std::vector<double>& y, const std::vector<double>& z,
                        const std::vector<Field>& fields) {
-  const std::size_t nc = (x.size() - 1) * (y.size() - 1) * (z.size() - 1);
-  const std::string ext = fmt::format("0 {} 0 {} 0 {}", x.size() - 1, y.size() - 1, z.size() - 1);
+  const std::array<int, 3> whole{int(x.size()) - 1, int(y.size()) - 1, int(z.size()) - 1};
+  write_rectilinear_piece(path, x, y, z, {0, 0, 0}, whole, fields);
+}
+
+namespace {
+std::string extent(const std::array<int, 3>& lo, const std::array<int, 3>& n) {
+  return fmt::format("{} {} {} {} {} {}", lo[0], lo[0] + n[0], lo[1], lo[1] + n[1], lo[2],
+                     lo[2] + n[2]);
+}
+}  // namespace
+
+void write_rectilinear_piece(const std::filesystem::path& path, const std::vector<double>& x,
+                             const std::vector<double>& y, const std::vector<double>& z,
+                             const std::array<int, 3>& lo, const std::array<int, 3>& whole,
+                             const std::vector<Field>& fields) {
+  const std::array<int, 3> n{int(x.size()) - 1, int(y.size()) - 1, int(z.size()) - 1};
+  const std::size_t nc = std::size_t(n[0]) * n[1] * n[2];
   std::string s = fmt::format(fmt::runtime(kHeader), "RectilinearGrid");
-  s += fmt::format("<RectilinearGrid WholeExtent=\"{0}\">\n<Piece Extent=\"{0}\">\n<CellData>\n",
-                   ext);
+  s += fmt::format("<RectilinearGrid WholeExtent=\"{}\">\n<Piece Extent=\"{}\">\n<CellData>\n",
+                   extent({0, 0, 0}, whole), extent(lo, n));
   for (auto& f : fields) s += data_array(f, nc);
   s += "</CellData>\n<Coordinates>\n";
   for (auto* c : {&x, &y, &z})
@@ -154,8 +169,27 @@ void write_rectilinear(const std::filesystem::path& path, const std::vector<doub
   output::atomic_write(path, s);
 }
 
+void write_parallel_rectilinear(const std::filesystem::path& path, const std::array<int, 3>& whole,
+                                const std::vector<RectilinearPiece>& pieces,
+                                const std::vector<Field>& fields) {
+  std::string s = fmt::format(fmt::runtime(kHeader), "PRectilinearGrid");
+  s += fmt::format("<PRectilinearGrid WholeExtent=\"{}\" GhostLevel=\"0\">\n<PCellData>\n",
+                   extent({0, 0, 0}, whole));
+  for (auto& f : fields)
+    s += fmt::format("<PDataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\"/>\n",
+                     f.i32.empty() ? "Float32" : "Int32", f.name, f.components);
+  s += "</PCellData>\n<PCoordinates>\n";
+  for (int d = 0; d < 3; ++d) s += "<PDataArray type=\"Float64\"/>\n";
+  s += "</PCoordinates>\n";
+  for (auto& p : pieces)
+    s += fmt::format("<Piece Extent=\"{}\" Source=\"{}\"/>\n", extent(p.lo, p.n), p.file);
+  s += "</PRectilinearGrid>\n</VTKFile>\n";
+  output::atomic_write(path, s);
+}
+
 void PvdSeries::add(double time, const std::string& file) {
   entries_.emplace_back(time, file);
+  if (path_.empty()) return;
   std::string s =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
   for (auto& [t, f] : entries_)

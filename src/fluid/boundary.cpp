@@ -1,5 +1,6 @@
 // Boundary conditions: which faces carry a free velocity (closed, open, inlet), the pressure
 // gradient at a cell with the outlets' Dirichlet pressure, a uniform velocity on the open faces.
+#include "halos.hpp"
 #include "uwblast/core/parallel_for.hpp"
 #include "uwblast/fluid/solver.hpp"
 
@@ -13,7 +14,9 @@ void Solver::classify_faces() {
       const int id = ijk[d], n = grid_.n(d);
       const std::size_t f = face_index(d, i, j, k);
       auto& open = f_.open[d];
-      if (id == 0 || id == n) {  // boundary face
+      if ((id == 0 && !at_lo_[d]) || (id == n && !at_hi_[d])) {
+        open[f] = kFaceClosed;  // the end of a rank's ghosts: its owner's state comes in below
+      } else if (id == 0 || id == n) {  // boundary face
         const Boundary b = par_.boundary[2 * d + (id == n)];
         const std::size_t c = grid_.index(i, j, k) - (id == n ? st[d] : 0);
         open[f] = f_.solid[c]                     ? kFaceClosed
@@ -28,6 +31,9 @@ void Solver::classify_faces() {
         open[f] = !f_.solid[cp] && !f_.solid[cm];
       }
     });
+  // The stencils of the owned faces read the open state of faces two cells out.
+  if (halos_)
+    for (int d = 0; d < 3; ++d) halos_->faces[d].exchange(f_.open[d]);
 }
 
 void Solver::set_uniform_velocity(const Vec3& v) {

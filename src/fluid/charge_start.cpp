@@ -16,16 +16,17 @@ namespace uwb::fluid {
 ChargeFill Solver::charge_fill() const {
   if (steps_ > 0) throw Error("fluid: the charge's fill is known at t = 0 only");
   ChargeFill r;
-  for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        if (f_.solid[c] || f_.tag[c] <= 0) continue;
-        const double g = f_.tag[c] * (1 - f_.alpha[c]);
-        r.region_volume += g * grid_.volume(i, j, k);
-        r.pore_volume += g * f_.eps[c] * grid_.volume(i, j, k);
-        ++r.cells;
-      }
+  long long cells = 0;
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    if (f_.solid[c] || f_.tag[c] <= 0) return;
+    const double g = f_.tag[c] * (1 - f_.alpha[c]);
+    r.region_volume += g * grid_.volume(i, j, k);
+    r.pore_volume += g * f_.eps[c] * grid_.volume(i, j, k);
+    ++cells;
+  });
+  r.region_volume = comm_.sum_in_rank_order(r.region_volume);
+  r.pore_volume = comm_.sum_in_rank_order(r.pore_volume);
+  r.cells = std::size_t(comm_.sum(cells));
   r.ambient_pressure = p_charge_ambient_;
   return r;
 }

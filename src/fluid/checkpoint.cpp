@@ -89,7 +89,7 @@ void Solver::load(const checkpoint::Reader& r, const std::string& prefix) {
   ps.last_iter = r.integer(at + "pressure_solver/last_iterations");
   ps.iter_after_setup = r.integer(at + "pressure_solver/iterations_after_setup");
   if (r.integer(at + "pressure_solver/has_hierarchy")) {
-    ps.coeffs.resize(f_.coeffs.size());
+    ps.coeffs.resize(owned_box().cells() * PressureSolver::kStencil);
     checkpoint::get_sized(r, at + "pressure_solver/setup_coefficients", ps.coeffs);
   }
   visit_state(*this, [&](const std::string& name, auto& v, checkpoint::Extent extent) {

@@ -41,7 +41,7 @@ void Solver::update_properties() {
     const std::size_t c = grid_.index(i, j, k);
     return f_.alpha[c] < 1.0 && !f_.solid[c] ? mu[c] / rho[c] : 0.0;
   });
-  nu_max_ = std::max(nu_max, mw / rw);
+  nu_max_ = std::max(comm_.max(nu_max), mw / rw);
 }
 
 ChargeBurn constant_heat(double energy, double duration) {
@@ -82,20 +82,17 @@ void Solver::conserve_charge_mass(double mass_target) {
   mass_added_ += mass_step_;
 }
 
-// A serial sum in cell order: it sets the charge's adiabat (a physics input).
+// A serial sum in cell order (then rank order): it sets the charge's adiabat (a physics input).
 double Solver::charge_gas_mass() const {
   double m = 0;
-  for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        const double tc = f_.tag[c];
-        if (f_.solid[c] || tc <= 0) continue;
-        const double p = std::max(f_.p[c], kPressureFloor);
-        m += tc * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k) * rho_charge0_ *
-             std::pow(p / p_charge0_, 1.0 / par_.charge.gamma);
-      }
-  return m;
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    const double tc = f_.tag[c];
+    if (f_.solid[c] || tc <= 0) return;
+    const double p = std::max(f_.p[c], kPressureFloor);
+    m += tc * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k) * rho_charge0_ *
+         std::pow(p / p_charge0_, 1.0 / par_.charge.gamma);
+  });
+  return comm_.sum_in_rank_order(m);
 }
 
 }  // namespace uwb::fluid

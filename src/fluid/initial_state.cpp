@@ -57,11 +57,10 @@ void Solver::initialise() {
   mark_solids();
   classify_faces();
   double v2 = 0;  // serial: the norm scales the pressure tolerance
-  for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i)
-        if (!f_.solid[grid_.index(i, j, k)]) v2 += std::pow(grid_.volume(i, j, k), 2);
-  volume_norm_ = std::sqrt(v2);
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    if (!f_.solid[c]) v2 += std::pow(grid_.volume(i, j, k), 2);
+  });
+  volume_norm_ = std::sqrt(comm_.sum_in_rank_order(v2));
   fill_water_and_gas();
   set_gas_references();
   initialise_pressure();
@@ -130,16 +129,21 @@ void Solver::initialise_pressure() {
   update_properties();
   if (par_.hydrostatic_init) {
     const double g = -par_.gravity.z;
+    // Below another rank's cells a column starts from its top ghost, which the exchange fills;
+    // a column crosses at most one box per rank, so that many passes make it the serial one.
     for (int it = 0; it < 3; ++it) {  // the gas density depends on p: iterate
-      for (int j = 0; j < ny_; ++j)
-        for (int i = 0; i < nx_; ++i) {
-          std::size_t c = grid_.index(i, j, nz_ - 1);
-          p[c] = p_top + rho[c] * g * 0.5 * m_.h[2][nz_ - 1];
-          for (int k = nz_ - 2; k >= 0; --k) {
-            const std::size_t cl = grid_.index(i, j, k), cu = grid_.index(i, j, k + 1);
-            p[cl] = p[cu] + 0.5 * (rho[cl] + rho[cu]) * g * m_.dc[2][k + 1];
+      for (int pass = 0; pass < comm_.size(); ++pass) {
+        for (int j = 0; j < ny_; ++j)
+          for (int i = 0; i < nx_; ++i) {
+            std::size_t c = grid_.index(i, j, nz_ - 1);
+            if (at_hi_[2]) p[c] = p_top + rho[c] * g * 0.5 * m_.h[2][nz_ - 1];
+            for (int k = nz_ - 2; k >= 0; --k) {
+              const std::size_t cl = grid_.index(i, j, k), cu = grid_.index(i, j, k + 1);
+              p[cl] = p[cu] + 0.5 * (rho[cl] + rho[cu]) * g * m_.dc[2][k + 1];
+            }
           }
-        }
+        exchange_cells(p);
+      }
       update_properties();
     }
   }

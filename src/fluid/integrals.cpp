@@ -1,6 +1,6 @@
 // Integrals of the fields (volumes, the charge bubble's mean pressure) and the first extrema of
-// a series. The sums run on one thread in cell order: they are reported (physics keys), and a
-// threaded sum would reorder them.
+// a series. The sums run on one thread in cell order over the owned cells, then in rank order:
+// they are reported (physics keys), and a threaded sum would reorder them.
 #include <algorithm>
 
 #include "uwblast/fluid/solver.hpp"
@@ -9,76 +9,65 @@ namespace uwb::fluid {
 
 double Solver::water_volume() const {
   double s = 0;
-  for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        if (!f_.solid[c]) s += f_.alpha[c] * f_.eps[c] * grid_.volume(i, j, k);
-      }
-  return s;
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    if (!f_.solid[c]) s += f_.alpha[c] * f_.eps[c] * grid_.volume(i, j, k);
+  });
+  return comm_.sum_in_rank_order(s);
 }
 
 double Solver::gas_volume() const {
   double s = 0;
-  for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        if (!f_.solid[c]) s += (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
-      }
-  return s;
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    if (!f_.solid[c]) s += (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
+  });
+  return comm_.sum_in_rank_order(s);
 }
 
 double Solver::charge_gas_volume() const {
   double s = 0;
-  for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        if (!f_.solid[c]) s += f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
-      }
-  return s;
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    if (!f_.solid[c]) s += f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
+  });
+  return comm_.sum_in_rank_order(s);
 }
 
 double Solver::charge_mean_pressure() const {
   double s = 0, w = 0;
-  for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        if (f_.solid[c]) continue;
-        const double v = f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
-        s += v * f_.p[c], w += v;
-      }
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    if (f_.solid[c]) return;
+    const double v = f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
+    s += v * f_.p[c], w += v;
+  });
+  s = comm_.sum_in_rank_order(s), w = comm_.sum_in_rank_order(w);
   return w > 0 ? s / w : 0.0;
 }
 
 void Solver::charge_solid_contact(double& solid_volume, double& mean_speed) const {
   double w = 0, su = 0;
-  for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        if (f_.solid[c] || f_.eps[c] >= 1) continue;
-        const double v = f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * grid_.volume(i, j, k);
-        if (v > 0) w += v, su += v * norm(velocity(c));
-      }
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    if (f_.solid[c] || f_.eps[c] >= 1) return;
+    const double v = f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * grid_.volume(i, j, k);
+    if (v > 0) w += v, su += v * norm(velocity(c));
+  });
+  w = comm_.sum_in_rank_order(w), su = comm_.sum_in_rank_order(su);
   solid_volume = w;
   mean_speed = w > 0 ? su / w : 0.0;
 }
 
 double Solver::alpha_min() const {
   double m = 1;
-  for (std::size_t c = 0; c < f_.alpha.size(); ++c)
+  for_owned([&](int, int, int, std::size_t c) {
     if (!f_.solid[c]) m = std::min(m, f_.alpha[c]);
-  return m;
+  });
+  return comm_.min(m);
 }
 
 double Solver::alpha_max() const {
   double m = 0;
-  for (std::size_t c = 0; c < f_.alpha.size(); ++c)
+  for_owned([&](int, int, int, std::size_t c) {
     if (!f_.solid[c]) m = std::max(m, f_.alpha[c]);
-  return m;
+  });
+  return comm_.max(m);
 }
 
 Extrema first_max_then_min(const std::vector<double>& t, const std::vector<double>& v) {

@@ -43,6 +43,8 @@ void Solver::predict_momentum(double dt) {
   predict_momentum_axis<0>(dt);
   predict_momentum_axis<1>(dt);
   predict_momentum_axis<2>(dt);
+  exchange_faces(f_.ustar);
+  exchange_faces(f_.beta);
 }
 
 // One velocity component; the axes are template parameters so that the index arithmetic of the

@@ -27,8 +27,6 @@ double secant_factor(double r, double g) {
 }  // namespace
 
 void Solver::project(double dt) {
-  auto& coeffs = f_.coeffs;  // every entry is rewritten below
-  auto& rhs = f_.work;
   const double p_top = par_.p_atm + par_.gauge_pressure;
   const double ratio_dt = dt_prev_ > 0 ? dt / dt_prev_ : 0.0;
   const HeatDensity heat = heat_power_density(dt);
@@ -51,8 +49,7 @@ void Solver::project(double dt) {
                      [&](std::size_t c) { f_.q[c] = warm ? ratio_dt * f_.dp_prev[c] : 0.0; });
   int it = 0;
   double res = 0;
-  const bool ok =
-      psolve_->solve(coeffs, rhs, f_.q, par_.pressure_strain_tol * volume_norm_ / dt, it, res);
+  const bool ok = solve_pressure(par_.pressure_strain_tol * volume_norm_ / dt, it, res);
   parallel_for_range(grid_.cells(), [&](std::size_t c) { f_.p[c] += f_.q[c]; });
   f_.dp_prev = f_.q;
   info_.pressure_iterations = it, info_.pressure_residual = res * dt / volume_norm_;
@@ -64,24 +61,23 @@ void Solver::project(double dt) {
   correct_velocity<0>(p_top);
   correct_velocity<1>(p_top);
   correct_velocity<2>(p_top);
+  exchange_faces(f_.uf);
 }
 
 // The burn's heat of this step goes to the charge gas by volume (W per m^3 of charge gas), its
 // exchange with the solids by the solid the gas wets (W per m^3 of that solid); 0 without a
-// burn. Serial sums in cell order (a physics input).
+// burn. Serial sums in cell order, then rank order (a physics input).
 Solver::HeatDensity Solver::heat_power_density(double dt) const {
   HeatDensity h;
   if (heat_step_ == 0 && contact_heat_step_ == 0) return h;
   double gas = 0, contact = 0;
-  for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        if (f_.solid[c]) continue;
-        // The burn's sum as it always was (a run without a contact heat keeps its bits).
-        gas += f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
-        contact += f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * grid_.volume(i, j, k);
-      }
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    if (f_.solid[c]) return;
+    // The burn's sum as it always was (a run without a contact heat keeps its bits).
+    gas += f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
+    contact += f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * grid_.volume(i, j, k);
+  });
+  gas = comm_.sum_in_rank_order(gas), contact = comm_.sum_in_rank_order(contact);
   if (gas > 0) h.gas = heat_step_ / (gas * dt);
   if (contact > 0) h.contact = contact_heat_step_ / (contact * dt);
   return h;

@@ -4,12 +4,17 @@
 #include <algorithm>
 #include <chrono>
 
+#include "halos.hpp"
 #include "uwblast/core/parallel_for.hpp"
 
 namespace uwb::fluid {
 
-Solver::Solver(Grid grid, FluidParams params)
-    : grid_(std::move(grid)),
+Solver::Solver(Grid grid, FluidParams params, par::Comm comm)
+    : comm_(comm),
+      global_(std::move(grid)),
+      decomp_(decompose(comm_, global_)),
+      stored_(owned_box().grown(kGhost, decomp_.global())),
+      grid_(comm_.size() == 1 ? global_ : local_grid(global_, stored_)),
       par_(std::move(params)),
       nx_(grid_.nx()),
       ny_(grid_.ny()),
@@ -17,12 +22,12 @@ Solver::Solver(Grid grid, FluidParams params)
       m_(grid_),
       f_(grid_.cells(), m_) {
   check_params();
-  psolve_ = std::make_unique<PressureSolver>(
-      par::Comm::self(), par::IndexBox::of_size(nx_, ny_, nz_), par_.pressure_solver);
+  make_halos();
+  // The viscous step limit is the whole grid's.
+  if (comm_.size() > 1) m_.inv_h2_sum = GridMetrics(global_).inv_h2_sum;
+  psolve_ = std::make_unique<PressureSolver>(comm_, owned_box(), par_.pressure_solver);
   initialise();
 }
-
-Solver::~Solver() = default;
 
 double Solver::step(double dt_cap) {
   const double dt = choose_dt(dt_cap);

@@ -24,6 +24,7 @@ double Solver::choose_dt(double dt_cap) const {
       return std::abs(u[face_index(d, i, j, k)]) * ih[std::min(ijk[d], n - 1)];
     });
   }
+  rate = comm_.max(rate);  // every rank takes the same step
   if (rate > 0) dt = std::min(dt, par_.cfl / rate);
   // Explicit viscosity: a quarter of the diffusion limit 1 / (2 nu sum 1/h^2), so that with the
   // convective Courant number (<= 0.5) the upwind-diffusion step stays stable.
@@ -51,10 +52,10 @@ void Solver::check_dt(double dt) const {
 // the largest speed, and a stop on non-finite fields.
 void Solver::finish_step_checks() {
   const auto &p = f_.p, &p_old = f_.p_old, &alpha = f_.alpha;
-  const double sum = parallel_sum(nx_, ny_, nz_, [&](int i, int j, int k) {
+  const double sum = comm_.sum_in_rank_order(parallel_sum(nx_, ny_, nz_, [&](int i, int j, int k) {
     const std::size_t c = grid_.index(i, j, k);
     return p[c] + alpha[c];  // NaN detector
-  });
+  }));
   last_gas_change_ = parallel_max(nx_, ny_, nz_, 0.0, [&](int i, int j, int k) {
     const std::size_t c = grid_.index(i, j, k);
     return alpha[c] < 0.5 && !f_.solid[c]
@@ -66,6 +67,8 @@ void Solver::finish_step_checks() {
     vmax = parallel_max(m_.fn[d][0], m_.fn[d][1], m_.fn[d][2], vmax, [&](int i, int j, int k) {
       return std::abs(f_.uf[d][face_index(d, i, j, k)]);
     });
+  last_gas_change_ = comm_.max(last_gas_change_);
+  vmax = comm_.max(vmax);
   info_.max_speed = vmax;
   if (std::isfinite(vmax) && std::isfinite(sum)) return;
   std::size_t bad = 0;
@@ -73,8 +76,9 @@ void Solver::finish_step_checks() {
   const std::size_t c = std::min(bad, p.size() - 1);
   throw Error(fmt::format(
       "fluid: non-finite velocity, pressure or water fraction at t = {:.6g} s "
-      "(step {}): first bad cell ({}, {}, {}) p = {} alpha = {}, max |u| = {}",
-      time_, steps_, c % nx_, c / nx_ % ny_, c / (std::size_t(nx_) * ny_), p[c], alpha[c], vmax));
+      "(step {}): first bad cell of rank {} ({}, {}, {}) p = {} alpha = {}, max |u| = {}",
+      time_, steps_, comm_.rank(), c % nx_ + stored_.lo[0], c / nx_ % ny_ + stored_.lo[1],
+      c / (std::size_t(nx_) * ny_) + stored_.lo[2], p[c], alpha[c], vmax));
 }
 
 }  // namespace uwb::fluid

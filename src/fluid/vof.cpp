@@ -50,10 +50,11 @@ void Solver::advect_vof(double dt) {
     f_.inv_eps_old[c] = 1 / f_.eps_old[c];
   });
   // Sweep order alternates between x, y, z and z, y, x (Strang-like symmetry over two steps).
+  // Each sweep's fluxes read two cells upwind: the ghosts' q is refreshed after each.
   if (sweep_order_ == 0)
-    vof_sweep<0>(dt), vof_sweep<1>(dt), vof_sweep<2>(dt);
+    vof_sweep<0>(dt), exchange_cells(q), vof_sweep<1>(dt), exchange_cells(q), vof_sweep<2>(dt);
   else
-    vof_sweep<2>(dt), vof_sweep<1>(dt), vof_sweep<0>(dt);
+    vof_sweep<2>(dt), exchange_cells(q), vof_sweep<1>(dt), exchange_cells(q), vof_sweep<0>(dt);
   sweep_order_ ^= 1;
   // Remove the dilatation terms (sum over the sweeps = alpha_c dt div U), new eps, alpha.
   parallel_for(nx_, ny_, nz_, [&](int i, int j, int k) {
@@ -70,16 +71,15 @@ void Solver::advect_vof(double dt) {
     f_.clip[c] = std::abs(ac - a) * e_new;
     f_.alpha[c] = ac;
   });
+  exchange_cells(f_.alpha);  // the last sweep's ghosts, as their owners have them
   // The clipped volume (a reported diagnostic) is summed on one thread in cell order.
   double clipped = 0;
-  for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const std::size_t c = grid_.index(i, j, k);
-        if (!f_.solid[c]) clipped = std::fma(f_.clip[c], grid_.volume(i, j, k), clipped);
-      }
-  info_.alpha_clipped = clipped;
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    if (!f_.solid[c]) clipped = std::fma(f_.clip[c], grid_.volume(i, j, k), clipped);
+  });
+  info_.alpha_clipped = comm_.sum_in_rank_order(clipped);
   advect_charge_tag(dt);
+  exchange_cells(f_.tag);
 }
 
 // U_+ - U_- along D of cell c = (i, j, k), U = eps_f u the superficial face velocity (the cell's

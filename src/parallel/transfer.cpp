@@ -92,7 +92,26 @@ std::vector<IndexBox> grown_boxes(const Decomposition& d, int ghost) {
   for (auto& b : d.boxes()) g.push_back(b.empty() ? b : b.grown(ghost, d.global()));
   return g;
 }
+// The faces normal to `axis` that each rank owns (its cells' low faces, and the grid's last face
+// where its box reaches it) and stores (those of its cells grown by `ghost`, both ends).
+std::vector<IndexBox> owned_faces(const Decomposition& d, int axis) {
+  std::vector<IndexBox> b = d.boxes();
+  for (auto& f : b)
+    if (!f.empty() && f.hi[axis] == d.global().hi[axis]) f.hi[axis] += 1;
+  return b;
+}
+
+std::vector<IndexBox> stored_faces(const Decomposition& d, int ghost, int axis) {
+  std::vector<IndexBox> b = grown_boxes(d, ghost);
+  for (auto& f : b)
+    if (!f.empty()) f.hi[axis] += 1;
+  return b;
+}
 }  // namespace
+
+FaceHalo::FaceHalo(const Comm& comm, const Decomposition& d, int ghost, int axis)
+    : stored_(stored_faces(d, ghost, axis)[comm.rank()]),
+      transfer_(comm, owned_faces(d, axis), stored_faces(d, ghost, axis)) {}
 
 Halo::Halo(const Comm& comm, const Decomposition& d, int ghost)
     : owned_(d.box(comm.rank())),

@@ -114,23 +114,53 @@ uwb::Grid make_grid(const config::Table& c) {
   return uwb::Grid(nodes[0], nodes[1], nodes[2]);
 }
 
+// The cell fields of a frame, over this rank's own cells.
+std::vector<vtk::Field> frame_fields(const fluid::Solver& s) {
+  std::vector<float> a, p, e, rg, tag;
+  std::vector<std::int32_t> solid;
+  std::vector<Vec3> u;
+  const auto v = s.velocity();
+  for (std::size_t c = 0; c < s.grid().cells(); ++c) {
+    if (!s.owns(c)) continue;
+    a.push_back(float(s.alpha()[c])), p.push_back(float(s.pressure()[c]));
+    e.push_back(float(s.eps()[c])), rg.push_back(float(s.gas_density(c)));
+    tag.push_back(float(s.charge_fraction()[c])), solid.push_back(s.solid()[c]);
+    u.push_back(v[c]);
+  }
+  return {vtk::Field::scalar("water_fraction", a), vtk::Field::scalar("pressure", p),
+          vtk::Field::vector("velocity", u),       vtk::Field::scalar("eps", e),
+          vtk::Field::scalar("gas_density", rg),   vtk::Field::scalar("charge_gas_fraction", tag),
+          vtk::Field::ints("solid", solid)};
+}
+
+// One .vtr; on several ranks one piece per rank and the .pvtr that ParaView opens as one grid.
 void write_frame(const fluid::Solver& s, const std::filesystem::path& dir, int frame,
                  vtk::PvdSeries& pvd) {
-  const std::size_t n = s.grid().cells();
-  std::vector<float> a(n), p(n), e(n), rg(n), tag(n);
-  std::vector<std::int32_t> solid(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    a[c] = float(s.alpha()[c]), p[c] = float(s.pressure()[c]), e[c] = float(s.eps()[c]);
-    rg[c] = float(s.gas_density(c)), tag[c] = float(s.charge_fraction()[c]),
-    solid[c] = s.solid()[c];
+  const auto fields = frame_fields(s);
+  const auto& g = s.global_grid();
+  const auto& d = s.decomposition();
+  if (d.ranks() == 1) {
+    const std::string name = fmt::format("fluid_{:05d}.vtr", frame);
+    vtk::write_rectilinear(dir / "vtk" / name, g.nodes(0), g.nodes(1), g.nodes(2), fields);
+    pvd.add(s.time(), "vtk/" + name);
+    return;
   }
-  const std::string name = fmt::format("fluid_{:05d}.vtr", frame);
-  vtk::write_rectilinear(
-      dir / "vtk" / name, s.grid().nodes(0), s.grid().nodes(1), s.grid().nodes(2),
-      {vtk::Field::scalar("water_fraction", a), vtk::Field::scalar("pressure", p),
-       vtk::Field::vector("velocity", s.velocity()), vtk::Field::scalar("eps", e),
-       vtk::Field::scalar("gas_density", rg), vtk::Field::scalar("charge_gas_fraction", tag),
-       vtk::Field::ints("solid", solid)});
+  auto piece_name = [&](int r) { return fmt::format("fluid_{:05d}_{}.vtr", frame, r); };
+  const auto& own = s.owned_box();
+  std::array<std::vector<double>, 3> nodes;
+  for (int a = 0; a < 3; ++a)
+    nodes[a].assign(g.nodes(a).begin() + own.lo[a], g.nodes(a).begin() + own.hi[a] + 1);
+  const std::array<int, 3> whole{g.nx(), g.ny(), g.nz()};
+  vtk::write_rectilinear_piece(dir / "vtk" / piece_name(s.comm().rank()), nodes[0], nodes[1],
+                               nodes[2], own.lo, whole, fields);
+  if (!s.comm().root()) return;
+  std::vector<vtk::RectilinearPiece> pieces;
+  for (int r = 0; r < d.ranks(); ++r) {
+    const auto& b = d.box(r);
+    pieces.push_back({piece_name(r), b.lo, {b.n(0), b.n(1), b.n(2)}});
+  }
+  const std::string name = fmt::format("fluid_{:05d}.pvtr", frame);
+  vtk::write_parallel_rectilinear(dir / "vtk" / name, whole, pieces, fields);
   pvd.add(s.time(), "vtk/" + name);
 }
 
@@ -168,10 +198,10 @@ struct FluidRecorder {
       : s(s),
         out(out),
         vtk_dt(vtk_dt),
-        csv(out / "series" / "fluid.csv",
+        csv(s.comm().root() ? out / "series" / "fluid.csv" : std::filesystem::path(),
             {"t_s", "dt_s", "water_volume_m3", "gas_volume_m3", "bubble_volume_m3",
              "bubble_radius_m", "bubble_pressure_Pa", "pressure_iterations"}),
-        pvd(out / "fluid.pvd") {}
+        pvd(s.comm().root() ? out / "fluid.pvd" : std::filesystem::path()) {}
   void record() {
     const double vg = s.charge_gas_volume();
     ts.push_back(s.time()), vb.push_back(vg);
@@ -246,7 +276,8 @@ LoopTotals time_loop(fluid::Solver& s, double t_end, FluidRecorder& rec, Checkpo
   const std::clock_t cpu0 = std::clock();
   try {
     while (s.time() < t_end - 1e-12) {
-      const bool stop = run_control::at_step_boundary(s.time());
+      bool stop = run_control::at_step_boundary(s.time());
+      if (s.comm().size() > 1) stop = s.comm().max(stop ? 1.0 : 0.0) > 0;  // all ranks stop
       ckpt.at_step_boundary(s.time(), stop, "fluid",
                             [&](checkpoint::Writer& w) { save_run(w, s, rec, tot); });
       if (stop) break;
@@ -275,7 +306,7 @@ LoopTotals time_loop(fluid::Solver& s, double t_end, FluidRecorder& rec, Checkpo
 }
 
 void add_timings(nlohmann::json& out, const fluid::Solver& s, const LoopTotals& tot) {
-  out["cells"] = s.grid().cells();
+  out["cells"] = s.global_grid().cells();
   out["fluid_steps"] = s.steps();
   out["mean_pressure_iterations"] = double(tot.iters) / double(std::max<long long>(1, s.steps()));
   out["loop_wall_s"] = tot.wall;
@@ -301,15 +332,15 @@ void add_bubble_reference(nlohmann::json& out, const fluid::FluidParams& p, cons
                     std::all_of(p.boundary.begin(), p.boundary.end() - 1,
                                 [](auto b) { return b == fluid::Boundary::Wall; });
   const Vec3 centre = tank ? p.gas_regions.front().center : Vec3{};
-  if (!(tank && centre.z > 0 && centre.z < p.water_level && p.water_level < s.grid().hi().z &&
-        v_bubble0 > 0))
+  if (!(tank && centre.z > 0 && centre.z < p.water_level &&
+        p.water_level < s.global_grid().hi().z && v_bubble0 > 0))
     return;
   fluid::BubbleParams bp;
   bp.R0 = std::cbrt(3 * v_bubble0 / (4 * M_PI));
   bp.p_gas0 = p.gas_regions.front().pressure, bp.rho = p.rho_water, bp.gamma = p.charge.gamma;
   bp.p_inf = p.p_atm + p.gauge_pressure + p.rho_water * -p.gravity.z * (p.water_level - centre.z);
   const auto free = fluid::integrate_bubble(bp, 1.0, 1e-10, true);
-  bp.image_alpha = fluid::tank_image_coefficient(centre, s.grid().hi(), p.water_level);
+  bp.image_alpha = fluid::tank_image_coefficient(centre, s.global_grid().hi(), p.water_level);
   const auto img = fluid::integrate_bubble(bp, 1.0, 1e-10, true);
   out["bubble_rp_rmax_mm"] = free.R_max * 1e3;
   out["bubble_rp_period_ms"] = free.first_period * 1e3;
@@ -319,9 +350,13 @@ void add_bubble_reference(nlohmann::json& out, const fluid::FluidParams& p, cons
 
 nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   const fluid::FluidParams p = solver_params(c);
-  fluid::Solver s(make_grid(c), p);
-  log::info("fluid: {} x {} x {} = {} cells", s.grid().nx(), s.grid().ny(), s.grid().nz(),
-            s.grid().cells());
+  fluid::Solver s(make_grid(c), p, ctx.comm);
+  const auto& g = s.global_grid();
+  log::info("fluid: {} x {} x {} = {} cells on {} rank(s)", g.nx(), g.ny(), g.nz(), g.cells(),
+            ctx.comm.size());
+  if (ctx.comm.size() > 1)
+    log::info("fluid: rank 0 owns {} of {} cells ({} with its ghosts)", s.owned_box().cells(),
+              g.cells(), s.grid().cells());
   FluidRecorder rec(s, ctx.out_dir, c.sub("output").real("vtk_interval"));
   Checkpointer ckpt(c.sub("run"), ctx);
   if (!ckpt.resume()) {
@@ -329,15 +364,16 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
     rec.maybe_vtk(true);
   }
   const LoopTotals tot = time_loop(s, c.sub("fluid").real("end_time"), rec, ckpt);
-  analysis::plot_series({ctx.out_dir / "series" / "fluid.csv",
-                         "t_s",
-                         {"bubble_radius_m"},
-                         1e3,
-                         1e3,
-                         "time (ms)",
-                         "equivalent bubble radius (mm)",
-                         "Charge-gas bubble",
-                         ctx.out_dir / "bubble_radius.png"});
+  if (ctx.comm.root())
+    analysis::plot_series({ctx.out_dir / "series" / "fluid.csv",
+                           "t_s",
+                           {"bubble_radius_m"},
+                           1e3,
+                           1e3,
+                           "time (ms)",
+                           "equivalent bubble radius (mm)",
+                           "Charge-gas bubble",
+                           ctx.out_dir / "bubble_radius.png"});
   nlohmann::json out;
   add_timings(out, s, tot);
   const auto e = fluid::first_max_then_min(rec.ts, rec.vb);
@@ -354,8 +390,9 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
 }  // namespace
 
 Kind fluid_kind() {
-  return {"fluid", "Two-phase fluid solver alone: water, air, a high-pressure gas region", schema,
-          run, check_fluid_case};
+  return {"fluid",          "Two-phase fluid solver alone: water, air, a high-pressure gas region",
+          schema,           run,
+          check_fluid_case, true};
 }
 
 }  // namespace uwb::scenario

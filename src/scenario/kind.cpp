@@ -92,6 +92,7 @@ nlohmann::json common_summary(const LoadedCase& c, const RunContext& ctx) {
   out["title"] = c.table.str("title");
   out["uwblast_version"] = kVersion;
   out["threads"] = ctx.threads;
+  out["mpi_ranks"] = ctx.comm.size();
   return out;
 }
 
@@ -100,6 +101,7 @@ void write_summary(const RunContext& ctx, nlohmann::json& out, const std::string
   out["status"] = status;
   out["status_reason"] = reason;
   out["warnings"] = log::warning_count();
+  if (!ctx.comm.root()) return;
   output::atomic_write(ctx.out_dir / "summary.json", out.dump(2) + "\n");
 }
 
@@ -139,10 +141,17 @@ nlohmann::json run_case(const LoadedCase& c, const RunContext& run_ctx) {
   RunContext ctx = run_ctx;
   ctx.source = c.source;
   ctx.source.resolved = resolved_text(c);
-  if (ctx.resume_from.empty()) {
+  const int ranks = ctx.comm.size();
+  if (ranks > 1 && !c.kind->distributed)
+    throw Error(fmt::format(
+        "kind '{}' runs on one MPI rank (with --threads for the cores), but this run has {} "
+        "ranks; kind 'fluid' runs distributed. Run it without mpirun.",
+        c.kind->name, ranks));
+  if (ctx.resume_from.empty() && ctx.comm.root()) {
     output::prepare_run_folder(ctx.out_dir, ctx.force);
     output::atomic_write(ctx.out_dir / output::kResolvedCaseFile, ctx.source.resolved);
   }
+  ctx.comm.barrier();  // the folder exists before any rank writes into it
 
   const auto t0 = std::chrono::steady_clock::now();
   nlohmann::json out = common_summary(c, ctx);
@@ -177,7 +186,8 @@ nlohmann::json run_case(const LoadedCase& c, const RunContext& run_ctx) {
                               run_control::signal_name(sig), run_control::stopped_at()));
   else
     write_summary(ctx, out, "complete", "");
-  analysis::write_report(ctx.out_dir);  // report.html: figures and the summary, for a browser
+  if (ctx.comm.root())
+    analysis::write_report(ctx.out_dir);  // report.html: figures and the summary, for a browser
   return out;
 }
 

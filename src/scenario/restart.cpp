@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
 #include "uwblast/scenario/kind.hpp"
 #include "uwblast/version.hpp"
@@ -30,7 +31,11 @@ Checkpointer::Checkpointer(const config::Table& run, const RunContext& ctx)
       wall_interval_(run.real("checkpoint_wall_interval")),
       last_wall_(std::chrono::steady_clock::now()) {
   if (!ctx.resume_from.empty()) {
-    resume_ = std::make_unique<checkpoint::Reader>(ctx.resume_from);
+    resume_ = std::make_unique<checkpoint::Reader>(rank_file(ctx.resume_from, ctx.comm.rank()));
+    const long long ranks = resume_->has("run/mpi_ranks") ? resume_->integer("run/mpi_ranks") : 1;
+    if (ranks != ctx.comm.size())
+      throw Error(fmt::format("{}: the run had {} MPI rank(s); resume it with as many, not {}",
+                              ctx.resume_from.string(), ranks, ctx.comm.size()));
     // The next checkpoint after the resumed time, as the run that never stopped would write it.
     phase_ = resume_->str("run/phase");
     schedule_after(resume_->real("run/time"));
@@ -57,17 +62,19 @@ void Checkpointer::at_step_boundary(double t, bool stopping, const std::string& 
     schedule_after(t);
   }
   const bool by_time = interval_ > 0 && t >= next_t_ * (1 - 1e-12);
-  const bool by_wall =
+  bool by_wall =
       wall_interval_ > 0 &&
       std::chrono::duration<double>(std::chrono::steady_clock::now() - last_wall_).count() >=
           wall_interval_;
+  // Every rank writes its part at the same step: rank 0's clock decides.
+  if (ctx_.comm.size() > 1) by_wall = ctx_.comm.max(ctx_.comm.root() && by_wall ? 1.0 : 0.0) > 0;
   if (!(by_time || by_wall || stopping)) return;
   write(t, phase, save);
   schedule_after(t);
 }
 
 void Checkpointer::write(double t, const std::string& phase, const SaveFn& save) {
-  const auto path = ctx_.out_dir / kCheckpointFile;
+  const auto path = rank_file(ctx_.out_dir / kCheckpointFile, ctx_.comm.rank());
   checkpoint::Writer w(path);
   const CaseSource& c = ctx_.source;
   w.put("case/path", c.path);
@@ -79,12 +86,19 @@ void Checkpointer::write(double t, const std::string& phase, const SaveFn& save)
   w.put("run/time", t);
   w.put("run/phase", phase);
   w.put("run/threads", static_cast<long long>(ctx_.threads));
+  w.put("run/mpi_ranks", static_cast<long long>(ctx_.comm.size()));
   w.put("run/uwblast_version", std::string(kVersion));
   save(w);
   w.commit();
   last_wall_ = std::chrono::steady_clock::now();
   ++written_;
   log::info("checkpoint at t = {:.6g} s ({}) -> {}", t, phase, path.string());
+}
+
+std::filesystem::path rank_file(const std::filesystem::path& checkpoint, int rank) {
+  if (rank == 0) return checkpoint;
+  auto p = checkpoint;
+  return p.replace_extension(fmt::format("rank{}.h5", rank));
 }
 
 }  // namespace uwb::scenario

@@ -26,6 +26,7 @@ void prepare_run_folder(const std::filesystem::path& dir, bool force);
 class CsvSeries {
  public:
   CsvSeries() = default;
+  /// An empty path keeps the rows in memory only (the ranks of a distributed run but the first).
   CsvSeries(std::filesystem::path path, std::vector<std::string> columns);
   void add(const std::vector<double>& row);  // one value per column
   void flush() const;

@@ -1,5 +1,6 @@
 #pragma once
 // ParaView output: XML VTK files (base64 binary inline) and .pvd time-series indexes.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -44,10 +45,31 @@ void write_rectilinear(const std::filesystem::path& path, const std::vector<doub
                        const std::vector<double>& y, const std::vector<double>& z,
                        const std::vector<Field>& cell_data);
 
+/// One rank's piece of a rectilinear grid (.vtr): x, y, z are the piece's node coordinates, `lo`
+/// the index of its first node in the whole grid of `whole` cells per axis.
+void write_rectilinear_piece(const std::filesystem::path& path, const std::vector<double>& x,
+                             const std::vector<double>& y, const std::vector<double>& z,
+                             const std::array<int, 3>& lo, const std::array<int, 3>& whole,
+                             const std::vector<Field>& cell_data);
+
+/// A piece of a parallel rectilinear grid, for its .pvtr index: file name (relative to the
+/// index), first node and cell counts per axis.
+struct RectilinearPiece {
+  std::string file;
+  std::array<int, 3> lo{}, n{};
+};
+
+/// The .pvtr index that ParaView opens as one grid of `whole` cells per axis: the pieces and the
+/// cell arrays they hold (names, types and components of `fields`; their values are not used).
+void write_parallel_rectilinear(const std::filesystem::path& path, const std::array<int, 3>& whole,
+                                const std::vector<RectilinearPiece>& pieces,
+                                const std::vector<Field>& fields);
+
 /// A .pvd index of a time series; rewritten atomically after every add().
 class PvdSeries {
  public:
   PvdSeries() = default;
+  /// An empty path keeps the index in memory only (as CsvSeries).
   explicit PvdSeries(std::filesystem::path pvd_path) : path_(std::move(pvd_path)) {}
   void add(double time, const std::string& file_relative_to_pvd);
   std::size_t size() const { return entries_.size(); }

@@ -31,6 +31,8 @@
 #include "uwblast/fluid/fields.hpp"
 #include "uwblast/fluid/params.hpp"
 #include "uwblast/fluid/pressure.hpp"
+#include "uwblast/parallel/comm.hpp"
+#include "uwblast/parallel/decomposition.hpp"
 
 namespace uwb::fluid {
 
@@ -44,9 +46,16 @@ struct ChargeFill {
   double ambient_pressure = 0;  // hydrostatic pressure over the gas, weights g eps V, Pa
 };
 
+/// Distributed over the ranks of `comm`, each rank holds its box of the grid (by Zoltan's RCB,
+/// par::partition) grown by kGhost layers of ghost cells, and runs the stencils on all of it;
+/// after each stage the ghosts are filled again from their owners, so the owned cells see
+/// exactly the neighbours they would on one rank (distribution.cpp). The cell and face arrays and
+/// grid() are this rank's part (on one rank: the whole grid); sums run over the owned cells and
+/// are added in rank order.
 class Solver {
  public:
-  Solver(Grid grid, FluidParams params);
+  static constexpr int kGhost = 2;  // ghost layers: the reach of the MUSCL and THINC stencils
+  Solver(Grid grid, FluidParams params, par::Comm comm = par::Comm::self());
   ~Solver();
   Solver(const Solver&) = delete;
   Solver& operator=(const Solver&) = delete;
@@ -57,8 +66,25 @@ class Solver {
   long long steps() const { return steps_; }
   const StepInfo& last_step() const { return info_; }
   const FluidParams& params() const { return par_; }
-  const Grid& grid() const { return grid_; }
+  const Grid& grid() const { return grid_; }  // this rank's cells: owned and ghosts
   Vec3 gravity() const { return par_.gravity; }
+
+  // ---- the distribution (distribution.cpp) ----
+  const par::Comm& comm() const { return comm_; }
+  const Grid& global_grid() const { return global_; }
+  const par::Decomposition& decomposition() const { return decomp_; }
+  const par::IndexBox& owned_box() const { return decomp_.box(comm_.rank()); }  // global indices
+  const par::IndexBox& stored_box() const { return stored_; }  // the cells of grid()
+  /// Whether cell c of grid() is this rank's own (not a ghost).
+  bool owns(std::size_t c) const;
+  /// This rank's own cells of an array over grid() (x fastest): the values a rank writes out.
+  template <class T>
+  std::vector<T> owned_values(const std::vector<T>& a) const {
+    std::vector<T> r;
+    r.reserve(owned_box().cells());
+    for_owned([&](int, int, int, std::size_t c) { r.push_back(a[c]); });
+    return r;
+  }
 
   // ---- cell-centred read access (index Grid::index(i, j, k)) ----
   std::vector<Vec3> velocity() const;  // interstitial velocity, face averages, m/s
@@ -119,6 +145,20 @@ class Solver {
   void load(const checkpoint::Reader& r, const std::string& prefix);
 
  private:
+  // The distribution (distribution.cpp).
+  static par::Decomposition decompose(const par::Comm& comm, const Grid& global);
+  static Grid local_grid(const Grid& global, const par::IndexBox& stored);
+  void make_halos();
+  void exchange_cells(std::vector<double>& a) const;
+  void exchange_faces(std::array<std::vector<double>, 3>& a) const;
+  bool solve_pressure(double abs_tol, int& iterations, double& residual);
+  /// f(i, j, k, c) over the owned cells of grid() in cell order (serial: for the sums).
+  template <class F>
+  void for_owned(F&& f) const {
+    for (int k = own_lo_[2]; k < own_hi_[2]; ++k)
+      for (int j = own_lo_[1]; j < own_hi_[1]; ++j)
+        for (int i = own_lo_[0]; i < own_hi_[0]; ++i) f(i, j, k, grid_.index(i, j, k));
+  }
   // Initial state (initial_state.cpp).
   void check_params() const;
   void initialise();
@@ -173,6 +213,10 @@ class Solver {
   template <class Self, class Visit>
   static void visit_state(Self& s, Visit&& visit);
 
+  par::Comm comm_;
+  Grid global_;
+  par::Decomposition decomp_;
+  par::IndexBox stored_;
   Grid grid_;
   FluidParams par_;
   int nx_, ny_, nz_;
@@ -191,6 +235,11 @@ class Solver {
   int sweep_order_ = 0;
   StepInfo info_;
   std::unique_ptr<PressureSolver> psolve_;
+  int own_lo_[3] = {0, 0, 0}, own_hi_[3] = {0, 0, 0};  // the owned cells in grid()'s indices
+  // Whether grid() ends at the domain's low and high faces (else at a rank's ghosts).
+  bool at_lo_[3] = {true, true, true}, at_hi_[3] = {true, true, true};
+  struct Halos;  // the cell and face ghost exchanges (none on one rank)
+  std::unique_ptr<Halos> halos_;
 };
 
 /// Time of the first minimum after the first maximum of a series v(t) (parabolic fit at the

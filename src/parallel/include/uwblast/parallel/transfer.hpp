@@ -60,6 +60,25 @@ class Halo {
   BoxTransfer transfer_;
 };
 
+/// The ghost faces of a MAC grid's faces normal to `axis` (face i along the axis is the low face
+/// of cell i; the grid's last face, the high face of its last cell). Each rank owns the low faces
+/// of its cells, and the grid's last face where its box reaches it; it stores the faces of its
+/// cells grown by `ghost` (clipped to the grid). Indices are face indices: a box of faces spans
+/// one more along the axis than its cells.
+class FaceHalo {
+ public:
+  FaceHalo(const Comm& comm, const Decomposition& d, int ghost, int axis);
+  const IndexBox& stored() const { return stored_; }
+  template <class T>
+  void exchange(std::vector<T>& a, int ncomp = 1) const {
+    transfer_.run(a, stored_, a, stored_, ncomp);
+  }
+
+ private:
+  IndexBox stored_;
+  BoxTransfer transfer_;
+};
+
 /// Moves a field from one decomposition to another (after a re-partition): `a` over this rank's
 /// box in `from` becomes the field over its box in `to`. Collective.
 template <class T>

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "uwblast/core/config.hpp"
+#include "uwblast/parallel/comm.hpp"
 #include "uwblast/scenario/case_check.hpp"
 
 namespace uwb::scenario {
@@ -28,6 +29,8 @@ struct RunContext {
   /// for a fresh run.
   std::filesystem::path resume_from;
   CaseSource source;  // set by run_case
+  /// The ranks of the run (`mpirun -np N uwblast run`); rank 0 writes the run's files.
+  par::Comm comm = par::Comm::self();
 };
 
 struct Kind {
@@ -39,6 +42,8 @@ struct Kind {
   std::function<nlohmann::json(const config::Table&, const RunContext&)> run;
   /// Checks the case as a whole (geometry, counts, memory) and estimates what it needs.
   std::function<void(const config::Table&, CaseCheck&)> check;
+  /// Whether run() runs on several MPI ranks (the others refuse a run with more than one).
+  bool distributed = false;
 };
 
 const std::vector<Kind>& all_kinds();

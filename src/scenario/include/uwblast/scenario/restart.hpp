@@ -22,6 +22,10 @@ struct RunContext;
 
 inline constexpr const char* kCheckpointFile = "checkpoint.h5";
 
+/// The checkpoint file of `rank` in a distributed run: rank 0's is `checkpoint` itself (the one
+/// `uwblast resume DIR` looks for), rank r's checkpoint.rank<r>.h5 beside it.
+std::filesystem::path rank_file(const std::filesystem::path& checkpoint, int rank);
+
 /// Declares run.checkpoint_interval and run.checkpoint_wall_interval.
 void declare_checkpoint_keys(config::Section& run, double default_wall_interval_s);
 

@@ -1,0 +1,73 @@
+// The solver over MPI ranks: the grid's decomposition, each rank's part of it (its box grown by
+// the ghost layers), the ghost exchanges of the cell and face arrays, and the pressure solve on the
+// owned cells. On one rank the part is the whole grid and nothing is exchanged.
+#include <fmt/format.h>
+
+#include "halos.hpp"
+#include "uwblast/core/error.hpp"
+
+namespace uwb::fluid {
+
+Solver::~Solver() = default;
+
+par::Decomposition Solver::decompose(const par::Comm& comm, const Grid& global) {
+  const auto box = par::IndexBox::of_size(global.nx(), global.ny(), global.nz());
+  if (comm.size() == 1) return par::Decomposition(box, {box});
+  // Every fluid cell costs about the same: cut by cell count (the pile's work is the DEM's).
+  return par::partition(comm, par::Decomposition::on_root(box, comm.size()), {});
+}
+
+Grid Solver::local_grid(const Grid& global, const par::IndexBox& stored) {
+  std::array<std::vector<double>, 3> nodes;
+  for (int d = 0; d < 3; ++d) {
+    const auto& n = global.nodes(d);
+    nodes[d].assign(n.begin() + stored.lo[d], n.begin() + stored.hi[d] + 1);
+  }
+  return Grid(nodes[0], nodes[1], nodes[2]);
+}
+
+void Solver::make_halos() {
+  const par::IndexBox& own = owned_box();
+  if (own.empty())
+    throw Error(fmt::format("fluid: rank {} of {} got no cells of the {} x {} x {} grid",
+                            comm_.rank(), comm_.size(), global_.nx(), global_.ny(), global_.nz()));
+  for (int d = 0; d < 3; ++d) {
+    own_lo_[d] = own.lo[d] - stored_.lo[d], own_hi_[d] = own.hi[d] - stored_.lo[d];
+    at_lo_[d] = stored_.lo[d] == 0, at_hi_[d] = stored_.hi[d] == global_.n(d);
+  }
+  if (comm_.size() > 1) halos_ = std::make_unique<Halos>(comm_, decomp_);
+}
+
+bool Solver::owns(std::size_t c) const {
+  const int i = int(c % nx_), j = int(c / nx_ % ny_), k = int(c / (std::size_t(nx_) * ny_));
+  return i >= own_lo_[0] && i < own_hi_[0] && j >= own_lo_[1] && j < own_hi_[1] &&
+         k >= own_lo_[2] && k < own_hi_[2];
+}
+
+void Solver::exchange_cells(std::vector<double>& a) const {
+  if (halos_) halos_->cells.exchange(a);
+}
+
+void Solver::exchange_faces(std::array<std::vector<double>, 3>& a) const {
+  if (halos_)
+    for (int d = 0; d < 3; ++d) halos_->faces[d].exchange(a[d]);
+}
+
+// hypre takes the owned cells' rows: on one rank the arrays as they are, else packed.
+bool Solver::solve_pressure(double abs_tol, int& iterations, double& residual) {
+  if (!halos_) return psolve_->solve(f_.coeffs, f_.work, f_.q, abs_tol, iterations, residual);
+  constexpr int S = PressureSolver::kStencil;
+  auto& h = *halos_;
+  h.coeffs.clear(), h.rhs.clear(), h.x.clear();
+  for_owned([&](int, int, int, std::size_t c) {
+    h.coeffs.insert(h.coeffs.end(), &f_.coeffs[c * S], &f_.coeffs[c * S] + S);
+    h.rhs.push_back(f_.work[c]), h.x.push_back(f_.q[c]);
+  });
+  const bool ok = psolve_->solve(h.coeffs, h.rhs, h.x, abs_tol, iterations, residual);
+  std::size_t n = 0;
+  for_owned([&](int, int, int, std::size_t c) { f_.q[c] = h.x[n++]; });
+  exchange_cells(f_.q);
+  return ok;
+}
+
+}  // namespace uwb::fluid

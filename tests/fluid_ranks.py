@@ -1,0 +1,50 @@
+# Opens two fluid runs' VTK frames with ParaView's readers (pvpython): one run on one rank (.vtr frames), one
+# distributed (.pvtr frames of one piece per rank), frame by frame from their .pvd indexes. Each
+# distributed frame must read as one grid of the whole cell count, and its cell fields must equal
+# the one-rank run's (float32 output: to 1e-6 of the field's largest magnitude).
+# Usage: pvpython fluid_ranks.py ONE_RANK.pvd DISTRIBUTED.pvd CELLS
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLPRectilinearGridReader, vtkXMLRectilinearGridReader
+
+FIELDS = ("pressure", "water_fraction", "velocity", "charge_gas_fraction", "solid")
+
+
+def frames(pvd):
+    base = os.path.dirname(pvd)
+    return [(float(d.get("timestep")), os.path.join(base, d.get("file")))
+            for d in ET.parse(pvd).getroot().iter("DataSet")]
+
+
+def read(path):
+    # ParaView's own XML readers, one file each (paraview.simple's OpenDataFile would group the
+    # numbered frames into one time series).
+    r = vtkXMLPRectilinearGridReader() if path.endswith(".pvtr") else vtkXMLRectilinearGridReader()
+    r.SetFileName(path)
+    r.Update()
+    data = r.GetOutput()
+    cells = data.GetCellData()
+    return {k: vtk_to_numpy(cells.GetArray(k)).astype(float) for k in FIELDS}, data.GetNumberOfCells()
+
+
+one, dist, cells = frames(sys.argv[1]), frames(sys.argv[2]), int(sys.argv[3])
+if len(one) < 2 or [t for t, _ in one] != [t for t, _ in dist]:
+    sys.exit(f"frames: {one} vs {dist}")
+if not all(f.endswith(".pvtr") for _, f in dist):
+    sys.exit(f"the distributed frames are not .pvtr: {dist}")
+worst = 0.0
+for (t, fa), (_, fb) in zip(one, dist):
+    (a, na), (b, nb) = read(fa), read(fb)
+    if na != cells or nb != cells:
+        sys.exit(f"t = {t}: {na} and {nb} cells, expected {cells}")
+    for name in FIELDS:
+        err = float(np.abs(a[name] - b[name]).max()) / max(float(np.abs(a[name]).max()), 1e-30)
+        worst = max(worst, err)
+        if err > 1e-6:
+            sys.exit(f"t = {t}: {name} differs by {err:.3g} of its largest magnitude")
+print(f"{len(one)} frames of {cells} cells: the distributed series equals the one-rank run "
+      f"(largest difference {worst:.3g} of a field's largest magnitude)")
