@@ -103,6 +103,11 @@ add_restart_test(exact_dem_throw restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/de
                  "1 7 23")
 add_restart_test(exact_fluid_tank restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml
                  "1 30 60" --set fluid.end_time=0.003)
+# The fluid tank on 2 ranks (one checkpoint file a rank), stopped and resumed on 2.
+add_restart_test(exact_fluid_tank_np2 restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml
+                 "30" --set fluid.end_time=0.002)
+set_tests_properties(restart.exact_fluid_tank_np2 PROPERTIES ENVIRONMENT UWB_RANKS=2 PROCESSORS 2
+                     LABELS "restart;mpi")
 # kill -9 at 10 random moments of the small blast (10 ms of the shot, a checkpoint every 0.5 ms),
 # each resumed from its last checkpoint.
 add_restart_test(kill9_blast_small kill9_resume.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml
