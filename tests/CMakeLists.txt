@@ -23,6 +23,10 @@ foreach(prefix coupling dem fluid.rayleigh_plesset fluid.hydrostatic fluid.obsta
                fluid.mass_conservation fluid.tank_bubble fluid.velocity_inlet)
   add_test(NAME validate.${prefix} COMMAND ${UWB} validate --fast --only ${prefix})
 endforeach()
+# The DEM cases take 27 s in Release and 215 s sanitized, the longest ASan test: they stay in the
+# Release run; the DEM's unit tests (tests/dem) and the blast and restart runs exercise the same
+# contact and integration code under the sanitizers.
+set_tests_properties(validate.dem PROPERTIES LABELS slow)
 # Known failure, kept visible: the Martin & Moyce surge front at T = 0.62 is 13 % ahead (limit
 # 10 %) on every grid (issue 5). scripts/test.sh leaves the label out; `uwblast validate` shows it.
 add_test(NAME validate.fluid.dam_break COMMAND ${UWB} validate --fast --only fluid.dam_break)
@@ -86,6 +90,8 @@ foreach(n 2 3)
                    --set output.vtk_interval=0.001)
   set_tests_properties(mpi.fluid_tank_np${n} PROPERTIES LABELS mpi PROCESSORS ${n})
 endforeach()
+# Sanitized, 3 ranks (cuts along two axes: every kind of ghost) cover the halo code.
+set_tests_properties(mpi.fluid_tank_np2 PROPERTIES LABELS "mpi;slow")
 # Exact restart (issue 18): stopped at several step boundaries (the settle, the shot's start,
 # its middle, after the late switch), resumed, compared with the run that never stopped.
 function(add_restart_test name script)
@@ -107,7 +113,7 @@ add_restart_test(exact_fluid_tank restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/f
 add_restart_test(exact_fluid_tank_np2 restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml
                  "30" --set fluid.end_time=0.002)
 set_tests_properties(restart.exact_fluid_tank_np2 PROPERTIES ENVIRONMENT UWB_RANKS=2 PROCESSORS 2
-                     LABELS "restart;mpi")
+                     LABELS "restart;mpi;slow")
 # kill -9 at 10 random moments of the small blast (10 ms of the shot, a checkpoint every 0.5 ms),
 # each resumed from its last checkpoint.
 add_restart_test(kill9_blast_small kill9_resume.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml
