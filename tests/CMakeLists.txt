@@ -27,6 +27,9 @@ endforeach()
 # Release run; the DEM's unit tests (tests/dem) and the blast and restart runs exercise the same
 # contact and integration code under the sanitizers.
 set_tests_properties(validate.dem PROPERTIES LABELS slow)
+# The same for the inlet case (19 s in Release, 97 s sanitized): the inlet's faces and fluxes run
+# sanitized in the fluid's unit tests.
+set_tests_properties(validate.fluid.velocity_inlet PROPERTIES LABELS slow)
 # Known failure, kept visible: the Martin & Moyce surge front at T = 0.62 is 13 % ahead (limit
 # 10 %) on every grid (issue 5). scripts/test.sh leaves the label out; `uwblast validate` shows it.
 add_test(NAME validate.fluid.dam_break COMMAND ${UWB} validate --fast --only fluid.dam_break)
@@ -88,7 +91,9 @@ foreach(n 2 3)
                    ${CMAKE_CURRENT_BINARY_DIR}/fluid_ranks_np${n} ${n}
                    ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml --set fluid.end_time=0.003
                    --set output.vtk_interval=0.001)
-  set_tests_properties(mpi.fluid_tank_np${n} PROPERTIES LABELS mpi PROCESSORS ${n})
+  # No PROCESSORS: ctest would wait for every slot to be free and run it alone at the end (the
+  # oversubscribed ranks share the cores with whatever else runs); COST starts it early.
+  set_tests_properties(mpi.fluid_tank_np${n} PROPERTIES LABELS mpi COST 40)
 endforeach()
 # Sanitized, 3 ranks (cuts along two axes: every kind of ghost) cover the halo code.
 set_tests_properties(mpi.fluid_tank_np2 PROPERTIES LABELS "mpi;slow")
@@ -112,7 +117,7 @@ add_restart_test(exact_fluid_tank restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/f
 # The fluid tank on 2 ranks (one checkpoint file a rank), stopped and resumed on 2.
 add_restart_test(exact_fluid_tank_np2 restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml
                  "30" --set fluid.end_time=0.002)
-set_tests_properties(restart.exact_fluid_tank_np2 PROPERTIES ENVIRONMENT UWB_RANKS=2 PROCESSORS 2
+set_tests_properties(restart.exact_fluid_tank_np2 PROPERTIES ENVIRONMENT UWB_RANKS=2 COST 20
                      LABELS "restart;mpi;slow")
 # kill -9 at 10 random moments of the small blast (10 ms of the shot, a checkpoint every 0.5 ms),
 # each resumed from its last checkpoint.

@@ -57,7 +57,8 @@ nlohmann::json to_json(const std::vector<ReportRow>& rows) {
 
 namespace {
 
-// The page's head and the run's own keys: case, title, kind, version, threads, wall time, status.
+// The page's head and the run's own keys: case, title, kind, version, threads (and ranks), wall
+// time, status.
 std::string page_head(const nlohmann::json& s) {
   const std::string name = esc(s.value("case", std::string("?")));
   std::string h =
@@ -72,9 +73,11 @@ std::string page_head(const nlohmann::json& s) {
       "img{max-width:520px;border:1px solid #ddd}</style></head><body>\n";
   h += fmt::format(
       "<h1>uwblast run: {}</h1>\n<p>{} — kind <code>{}</code>, uwblast {}, {} "
-      "thread(s), wall {} s</p>\n",
+      "thread(s){}, wall {} s</p>\n",
       name, esc(s.value("title", std::string())), esc(s.value("kind", std::string("?"))),
       esc(s.value("uwblast_version", std::string("?"))), s.value("threads", 0),
+      s.value("mpi_ranks", 1) > 1 ? fmt::format(" on each of {} MPI ranks", s.value("mpi_ranks", 1))
+                                  : std::string(),
       format_number(s.value("wall_s", 0.0)));
   if (s.contains("status"))
     h += fmt::format("<p id=\"status\">Status: <b>{}</b> {} ({} warning(s))</p>\n",

@@ -128,8 +128,8 @@ const std::vector<ResultGroup>& result_groups() {
 }
 
 std::string group_of(const std::string& k) {
-  for (const char* h : {"case", "kind", "title", "uwblast_version", "threads", "status",
-                        "status_reason", "warnings", "comparison"})
+  for (const char* h : {"case", "kind", "title", "uwblast_version", "threads", "mpi_ranks",
+                        "status", "status_reason", "warnings", "comparison"})
     if (k == h) return "";
   if (ends(k, "_reason")) return "";
   if (starts(k, "charge_") || starts(k, "plaster_") || k == "eta") return "charge";

@@ -3,6 +3,8 @@
 // owned cells. On one rank the part is the whole grid and nothing is exchanged.
 #include <fmt/format.h>
 
+#include <chrono>
+
 #include "halos.hpp"
 #include "uwblast/core/error.hpp"
 
@@ -45,12 +47,17 @@ bool Solver::owns(std::size_t c) const {
 }
 
 void Solver::exchange_cells(std::vector<double>& a) const {
-  if (halos_) halos_->cells.exchange(a);
+  if (!halos_) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  halos_->cells.exchange(a);
+  halo_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Solver::exchange_faces(std::array<std::vector<double>, 3>& a) const {
-  if (halos_)
-    for (int d = 0; d < 3; ++d) halos_->faces[d].exchange(a[d]);
+  if (!halos_) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int d = 0; d < 3; ++d) halos_->faces[d].exchange(a[d]);
+  halo_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // hypre takes the owned cells' rows: on one rank the arrays as they are, else packed.

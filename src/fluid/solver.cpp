@@ -34,6 +34,7 @@ double Solver::step(double dt_cap) {
   check_dt(dt);
   info_ = StepInfo{};
   info_.dt = dt;
+  halo_wall_ = 0;
   // eps^{n+1} first, so that the projected velocity carries the volume the particles displace
   // and the interface is advected with that divergence (water volume exact).
   f_.eps_old = f_.eps;
@@ -59,6 +60,7 @@ double Solver::step(double dt_cap) {
   info_.wall_pressure = std::chrono::duration<double>(t2 - t1).count();
   info_.wall_vof = std::chrono::duration<double>(t3 - t2).count();
   info_.wall_other = std::chrono::duration<double>(t4 - t3).count();
+  info_.wall_halo = halo_wall_;
   dt_prev_ = dt;
   time_ += dt;
   ++steps_;

@@ -244,7 +244,7 @@ struct FluidRecorder {
 // Sums over the steps of the time loop.
 struct LoopTotals {
   long long iters = 0;
-  double w_mom = 0, w_p = 0, w_vof = 0, w_other = 0, clipped = 0;
+  double w_mom = 0, w_p = 0, w_vof = 0, w_other = 0, w_halo = 0, clipped = 0;
   double wall = 0, cpu = 0;  // the loop's wall time without the VTK frames; its CPU time with
   long long steps = 0;       // the steps and simulated time of this process (a resumed run's
   double sim_s = 0;          // part), which the wall and CPU times are for
@@ -286,7 +286,7 @@ LoopTotals time_loop(fluid::Solver& s, double t_end, FluidRecorder& rec, Checkpo
       tot.iters += li.pressure_iterations;
       tot.clipped += li.alpha_clipped;
       tot.w_mom += li.wall_momentum, tot.w_p += li.wall_pressure, tot.w_vof += li.wall_vof,
-          tot.w_other += li.wall_other;
+          tot.w_other += li.wall_other, tot.w_halo += li.wall_halo;
       rec.record();
       rec.maybe_vtk(false);
       prog.update(s.time(), s.steps());
@@ -322,6 +322,7 @@ void add_timings(nlohmann::json& out, const fluid::Solver& s, const LoopTotals& 
   out["wall_ms_per_step_pressure"] = tot.w_p * per;
   out["wall_ms_per_step_vof"] = tot.w_vof * per;
   out["wall_ms_per_step_properties"] = tot.w_other * per;
+  if (s.comm().size() > 1) out["wall_ms_per_step_halo"] = tot.w_halo * per;  // within the above
 }
 
 // Reference for a charge in a closed tank with an open top: Rayleigh–Plesset for the same gas

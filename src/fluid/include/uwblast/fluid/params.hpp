@@ -108,6 +108,7 @@ struct StepInfo {
   double max_speed = 0;
   // Wall time of the phases, s (for the benchmark breakdown).
   double wall_momentum = 0, wall_pressure = 0, wall_vof = 0, wall_other = 0;
+  double wall_halo = 0;  // of those, the ghost exchanges (a distributed run), s
 };
 
 }  // namespace uwb::fluid

@@ -238,6 +238,7 @@ class Solver {
   int own_lo_[3] = {0, 0, 0}, own_hi_[3] = {0, 0, 0};  // the owned cells in grid()'s indices
   // Whether grid() ends at the domain's low and high faces (else at a rank's ghosts).
   bool at_lo_[3] = {true, true, true}, at_hi_[3] = {true, true, true};
+  mutable double halo_wall_ = 0;  // s in the ghost exchanges of this step
   struct Halos;  // the cell and face ghost exchanges (none on one rank)
   std::unique_ptr<Halos> halos_;
 };
