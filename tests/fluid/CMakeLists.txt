@@ -5,7 +5,9 @@ target_link_libraries(uwblast_fluid_tests PRIVATE uwblast_fluid GTest::gtest_mai
 # suppression file match them (no effect on the release build).
 gtest_discover_tests(uwblast_fluid_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;ASAN_OPTIONS=fast_unwind_on_malloc=0")
-# The pressure solve over 1 to 4 ranks, each passing only its own box to hypre.
-add_executable(uwblast_fluid_mpi_tests test_pressure_ranks.cpp ${PROJECT_SOURCE_DIR}/tests/parallel/mpi_main.cpp)
+# The pressure solve over 1 to 4 ranks, each passing only its own box to hypre; the whole solver
+# distributed against the whole-grid solve.
+add_executable(uwblast_fluid_mpi_tests test_pressure_ranks.cpp test_solver_ranks.cpp
+               ${PROJECT_SOURCE_DIR}/tests/parallel/mpi_main.cpp)
 target_link_libraries(uwblast_fluid_mpi_tests PRIVATE uwblast_fluid GTest::gtest)
 add_mpi_tests(fluid.pressure uwblast_fluid_mpi_tests)
