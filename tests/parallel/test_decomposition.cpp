@@ -156,6 +156,35 @@ TEST(Halo, GhostsHoldTheirOwnersValues) {
   }
 }
 
+TEST(FaceHalo, GhostFacesHoldTheirOwnersValues) {
+  // The faces normal to each axis: a rank owns its cells' low faces (and the grid's last face
+  // where its box ends there); after the exchange every stored face holds its owner's value.
+  const Comm c = Comm::world();
+  const IndexBox g = IndexBox::of_size(19, 13, 9);
+  const Decomposition d = partition(c, Decomposition::on_root(g, c.size()), {});
+  const IndexBox& own = d.box(c.rank());
+  for (int axis = 0; axis < 3; ++axis) {
+    const FaceHalo h(c, d, 2, axis);
+    const IndexBox& s = h.stored();
+    std::vector<double> a(s.cells(), -1.0);
+    IndexBox owned = own;
+    if (owned.hi[axis] == g.hi[axis]) owned.hi[axis] += 1;
+    for (int k = owned.lo[2]; k < owned.hi[2]; ++k)
+      for (int j = owned.lo[1]; j < owned.hi[1]; ++j)
+        for (int i = owned.lo[0]; i < owned.hi[0]; ++i) a[s.offset(i, j, k)] = code(i, j, k);
+    h.exchange(a);
+    int wrong = 0;
+    for (int k = s.lo[2]; k < s.hi[2]; ++k)
+      for (int j = s.lo[1]; j < s.hi[1]; ++j)
+        for (int i = s.lo[0]; i < s.hi[0]; ++i) wrong += a[s.offset(i, j, k)] != code(i, j, k);
+    EXPECT_EQ(wrong, 0) << "axis " << axis;
+    // The stored faces: the cells grown by 2 (clipped), one more along the axis.
+    const IndexBox cells = own.grown(2, g);
+    EXPECT_EQ(s.n(axis), cells.n(axis) + 1);
+    EXPECT_EQ(s.n((axis + 1) % 3), cells.n((axis + 1) % 3));
+  }
+}
+
 TEST(Redistribute, MovesTheFieldToTheNewBoxes) {
   const Comm c = Comm::world();
   const IndexBox g = IndexBox::of_size(48, 24, 20);
