@@ -2,10 +2,12 @@
 #include <omp.h>
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "registry.hpp"
 #include "uwblast/analysis/report.hpp"
@@ -341,8 +343,14 @@ int main(int argc, char** argv) {
       log::error("{}", e.what());
       return 1;
     }
-    // One rank's error would leave the others waiting in a collective: stop them all.
-    log::error("rank {} of {}: {}", world.rank(), world.size(), e.what());
+    // One rank's error would leave the others waiting in a collective: stop them all. An error
+    // every rank meets (a bad rank count) is rank 0's to report: the others give it a moment to
+    // write its summary and message before the abort.
+    if (world.root())
+      log::error("{}", e.what());
+    else
+      log::error("rank {} of {}: {}", world.rank(), world.size(), e.what()),
+          std::this_thread::sleep_for(std::chrono::seconds(2));
     MPI_Abort(world.raw(), 1);
   }
   return 1;

@@ -4,7 +4,8 @@
 #   signal   SIGTERM (and SIGINT) during a run: exit 143 (130), a message, status "stopped"
 #   blowup   the DEM probe of issue 18 fails loud; a failed run's summary says "failed"
 #   fluid    a 1 s fluid step cap still resolves the charge bubble
-#   mpi      more than one MPI rank is refused by the kinds that run on one (all but fluid)
+#   mpi      more than one MPI rank is refused by the kinds that run on one (all but fluid), and
+#            by the fluid kind when its grid has fewer tiles than ranks
 #   check    `uwblast check` catches the geometry probes of issue 18
 set -uo pipefail
 UWB="$1"; SRC="$2"; WORK="$3"; GROUP="$4"
@@ -80,6 +81,15 @@ mpi)
   grep -q "kind 'bubble' runs on one MPI rank .* this run has 2 ranks" err.txt ||
     fail "no clear message: $(cat err.txt)"
   [ -e m/summary.json ] && fail "a rank ran the case"
+  # The fluid kind runs distributed, but not on more ranks than its grid has cells to share.
+  printf 'kind = "fluid"\n[tank]\nsize = [0.04, 0.02, 0.02]\nwater_level = 0.01\n[grid]\ncell_size = 0.02\n[fluid]\nend_time = 0.001\n' > two_cells.toml
+  mpirun --allow-run-as-root -np 3 "$UWB" -q run two_cells.toml --out t >out.txt 2>err.txt \
+    && fail "3 ranks on 2 cells accepted"
+  grep -q "3 ranks cannot share a grid of 2 x 1 x 1 cells.*run with at most 2 ranks" err.txt ||
+    fail "no clear message: $(cat err.txt)"
+  [ "$(status_of t/summary.json | cut -d' ' -f1)" = failed ] || fail "status not failed"
+  mpirun --allow-run-as-root -np 2 "$UWB" -q run two_cells.toml --out t2 >/dev/null 2>err.txt ||
+    fail "2 ranks on 2 cells: $(cat err.txt)"
   ;;
 check)
   # Each probe: the --set, then the diagnostic it must give (key and what is allowed).
