@@ -31,6 +31,10 @@ CoupledDriver::CoupledDriver(dem::System& dem, fluid::Solver& fluid, CoupledOpti
       coupler_(fluid.grid(), fluid.solid(), with_gravity(opt_.coupling, fluid)),
       held_(opt_.hold) {
   opt_.coupling = coupler_.options();
+  // The coupler maps blocks to the cells of one grid (issue 17: not yet a rank's part of it).
+  if (fluid.comm().size() > 1)
+    throw Error(fmt::format("coupled: the fluid runs on {} MPI ranks; the coupling needs it on one",
+                            fluid.comm().size()));
   if (opt_.dem_steps_per_fluid_step < 1)
     throw Error("coupled: DEM steps per fluid step must be >= 1");
   if (fluid.params().eps_min > opt_.coupling.kernel.eps_min)
