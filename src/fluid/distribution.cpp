@@ -37,7 +37,7 @@ void Solver::make_halos() {
     own_lo_[d] = own.lo[d] - stored_.lo[d], own_hi_[d] = own.hi[d] - stored_.lo[d];
     at_lo_[d] = stored_.lo[d] == 0, at_hi_[d] = stored_.hi[d] == global_.n(d);
   }
-  if (comm_.size() > 1) halos_ = std::make_unique<Halos>(comm_, decomp_);
+  if (comm_.size() > 1) halos_ = std::make_unique<Halos>(comm_, decomp_, ghost_);
 }
 
 bool Solver::owns(std::size_t c) const {

@@ -6,10 +6,10 @@
 namespace uwb::fluid {
 
 struct Solver::Halos {
-  Halos(const par::Comm& comm, const par::Decomposition& d)
-      : cells(comm, d, kGhost),
-        faces{par::FaceHalo(comm, d, kGhost, 0), par::FaceHalo(comm, d, kGhost, 1),
-              par::FaceHalo(comm, d, kGhost, 2)} {}
+  Halos(const par::Comm& comm, const par::Decomposition& d, int ghost)
+      : cells(comm, d, ghost),
+        faces{par::FaceHalo(comm, d, ghost, 0), par::FaceHalo(comm, d, ghost, 1),
+              par::FaceHalo(comm, d, ghost, 2)} {}
   par::Halo cells;
   std::array<par::FaceHalo, 3> faces;
   // The owned cells' part of the pressure system, packed for hypre.

@@ -9,11 +9,12 @@
 
 namespace uwb::fluid {
 
-Solver::Solver(Grid grid, FluidParams params, par::Comm comm)
+Solver::Solver(Grid grid, FluidParams params, par::Comm comm, int ghost_layers)
     : comm_(comm),
+      ghost_(std::max(ghost_layers, int(kGhost))),
       global_(std::move(grid)),
       decomp_(decompose(comm_, global_)),
-      stored_(owned_box().grown(kGhost, decomp_.global())),
+      stored_(owned_box().grown(ghost_, decomp_.global())),
       grid_(comm_.size() == 1 ? global_ : local_grid(global_, stored_)),
       par_(std::move(params)),
       nx_(grid_.nx()),
@@ -37,6 +38,10 @@ double Solver::step(double dt_cap) {
   halo_wall_ = 0;
   // eps^{n+1} first, so that the projected velocity carries the volume the particles displace
   // and the interface is advected with that divergence (water volume exact).
+  if (halos_) {  // the coupling wrote its inputs on the owned cells at least
+    exchange_cells(f_.eps), exchange_cells(f_.deps_dt), exchange_cells(f_.K);
+    halos_->cells.exchange(f_.S);
+  }
   f_.eps_old = f_.eps;
   parallel_for_range(grid_.cells(), [&](std::size_t c) {
     f_.eps[c] = std::clamp(f_.eps[c] + dt * f_.deps_dt[c], par_.eps_min, 1.0);

@@ -41,9 +41,10 @@ double rel(double a, double b, double scale) {
 
 }  // namespace
 
-TEST(FluidSolverRanks, OwnedCellsEqualTheWholeGridSolve) {
+static void compare_with_whole_grid(int ghost_layers) {
   const par::Comm world = par::Comm::world();
-  fluid::Solver dist(grid(), tank(), world), whole(grid(), tank(), par::Comm::self());
+  fluid::Solver dist(grid(), tank(), world, ghost_layers), whole(grid(), tank(), par::Comm::self());
+  ASSERT_EQ(dist.ghost_layers(), ghost_layers);
   const auto& own = dist.owned_box();
   ASSERT_FALSE(own.empty());
   EXPECT_EQ(world.size() > 1, dist.grid().cells() > own.cells());  // ghosts when split
@@ -78,4 +79,13 @@ TEST(FluidSolverRanks, OwnedCellsEqualTheWholeGridSolve) {
   EXPECT_LE(rel(dist.water_volume(), whole.water_volume(), 0), 1e-12);
   EXPECT_LE(rel(dist.charge_gas_volume(), whole.charge_gas_volume(), 0), 1e-11);
   EXPECT_LE(rel(dist.charge_mean_pressure(), whole.charge_mean_pressure(), 0), 1e-11);
+}
+
+TEST(FluidSolverRanks, OwnedCellsEqualTheWholeGridSolve) {
+  compare_with_whole_grid(2);
+}
+
+// The coupling asks for more ghost layers (its kernel's reach): the same answer.
+TEST(FluidSolverRanks, FourGhostLayersGiveTheSameAnswer) {
+  compare_with_whole_grid(4);
 }

@@ -47,7 +47,8 @@ struct ChargeFill {
 };
 
 /// Distributed over the ranks of `comm`, each rank holds its box of the grid (by Zoltan's RCB,
-/// par::partition) grown by kGhost layers of ghost cells, and runs the stencils on all of it;
+/// par::partition) grown by ghost layers (kGhost, or more for a caller whose own stencils reach
+/// further: the coupling's kernel), and runs the stencils on all of it;
 /// after each stage the ghosts are filled again from their owners, so the owned cells see
 /// exactly the neighbours they would on one rank (distribution.cpp). The cell and face arrays and
 /// grid() are this rank's part (on one rank: the whole grid); sums run over the owned cells and
@@ -55,7 +56,8 @@ struct ChargeFill {
 class Solver {
  public:
   static constexpr int kGhost = 2;  // ghost layers: the reach of the MUSCL and THINC stencils
-  Solver(Grid grid, FluidParams params, par::Comm comm = par::Comm::self());
+  Solver(Grid grid, FluidParams params, par::Comm comm = par::Comm::self(),
+         int ghost_layers = kGhost);
   ~Solver();
   Solver(const Solver&) = delete;
   Solver& operator=(const Solver&) = delete;
@@ -77,6 +79,11 @@ class Solver {
   const par::IndexBox& stored_box() const { return stored_; }  // the cells of grid()
   /// Whether cell c of grid() is this rank's own (not a ghost).
   bool owns(std::size_t c) const;
+  int ghost_layers() const { return ghost_; }
+  /// Fills the ghosts of an array over grid()'s cells from their owners (a caller's own field,
+  /// e.g. the coupling's solid volume). Collective; nothing on one rank. The coupling inputs
+  /// (eps, deps_dt, S, K) need only their owned cells written: step() fills their ghosts.
+  void exchange(std::vector<double>& cell_values) const { exchange_cells(cell_values); }
   /// This rank's own cells of an array over grid() (x fastest): the values a rank writes out.
   template <class T>
   std::vector<T> owned_values(const std::vector<T>& a) const {
@@ -214,6 +221,7 @@ class Solver {
   static void visit_state(Self& s, Visit&& visit);
 
   par::Comm comm_;
+  int ghost_;
   Grid global_;
   par::Decomposition decomp_;
   par::IndexBox stored_;
