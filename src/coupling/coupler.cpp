@@ -46,9 +46,13 @@ Coupler::Coupler(const uwb::Grid& grid, std::vector<std::uint8_t> solid, Couplin
 }
 
 void Coupler::update_fraction(const ParticleView& p, double dt) {
-  build_stencils(*grid_, solid_, p.position, p.diameter, *kernel_, opt_.kernel, stencils_);
+  if (part_) classify_blocks(p);
+  build_stencils(*grid_, solid_, p.position, p.diameter, *kernel_, opt_.kernel, stencils_,
+                 part_ ? std::span<const std::uint8_t>(handled_) : std::span<const std::uint8_t>());
   std::fill(solid_volume_.begin(), solid_volume_.end(), 0.0);
   deposit(stencils_, p.volume, solid_volume_);
+  // The ghosts' solid volume from their owners: the stencils gather eps there.
+  if (part_ && part_->exchange) part_->exchange(solid_volume_);
   fluid_fraction(*grid_, solid_, solid_volume_, opt_.kernel.eps_min, eps_);
   const bool rate = has_fraction_ && dt > 0;
   const uwb::Grid& g = *grid_;
@@ -131,6 +135,7 @@ Vec3 fluid_force_total(const Coupler& c, const FluidView& f) {
     for (int j = 0; j < g.ny(); ++j)
       for (int i = 0; i < g.nx(); ++i) {
         const std::size_t n = g.index(i, j, k);
+        if (!c.owns_cell(i, j, k)) continue;
         if (c.drag_k()[n] == 0 && c.sx()[n] == 0 && c.sy()[n] == 0 && c.sz()[n] == 0) continue;
         const double v = g.volume(i, j, k);
         sum += v * (Vec3{c.sx()[n], c.sy()[n], c.sz()[n]} - c.drag_k()[n] * f.velocity(n));
@@ -209,12 +214,13 @@ void Coupler::spread_reactions(const FluidView& f) {
   // C_a (1 - eps_unclipped) (m / m_eff) / eps, about 1 in the dense stack, and blew up.
   const auto& F = forces_;
   for (std::size_t b = 0; b < F.beta.size(); ++b) {
+    if (!handles(b)) continue;
     const double beta = F.beta[b] * (1 - am_alpha_[b]), inertia = am_inertia_[b];
     const Vec3 explicit_part =
         F.lift[b] + am_explicit_[b] + (opt_.pressure_reaction ? F.pressure[b] : Vec3{});
     spread(b, beta * v_block_[b] - explicit_part);
     // The viscous torque's reaction: a couple (no net force) of moment -T on the stencil.
-    if (norm2(F.torque[b]) > 0 && !spread_couple(b, -1.0 * F.torque[b]))
+    if (norm2(F.torque[b]) > 0 && !spread_couple(b, -1.0 * F.torque[b]) && owns(b))
       unheld_torque_ += norm(F.torque[b]);
     for (std::size_t e = stencils_.offset[b]; e < stencils_.offset[b + 1]; ++e) {
       const std::size_t c = stencils_.cell[e];
@@ -252,7 +258,8 @@ void Coupler::exchange(const ParticleView& p, const FluidView& f, double dt) {
   std::vector<std::uint8_t> ok(n, 1);
   const long long nb = static_cast<long long>(n);
 #pragma omp parallel for schedule(static) if (nb >= kParallelMinBlocks)
-  for (long long b = 0; b < nb; ++b) ok[b] = block_force(std::size_t(b), p, f, accel, dt);
+  for (long long b = 0; b < nb; ++b)
+    ok[b] = !handles(std::size_t(b)) || block_force(std::size_t(b), p, f, accel, dt);
   for (std::size_t b = 0; b < n; ++b) {
     if (ok[b]) continue;
     const FlowSample s = sample(f, p.position[b]);
@@ -277,6 +284,7 @@ void Coupler::finish(const FluidView& f_new, double dt_taken) {
 #pragma omp parallel for schedule(static) if (nb >= kParallelMinBlocks)
   for (long long i = 0; i < nb; ++i) {
     const std::size_t b = std::size_t(i);
+    if (!handles(b)) continue;
     const Vec3 u_new = kernel_velocity(stencils_, b, f_new);
     F.slip[b] = u_new - v_block_[b];
     F.drag[b] = F.beta[b] * F.slip[b];
@@ -284,8 +292,9 @@ void Coupler::finish(const FluidView& f_new, double dt_taken) {
       F.added_mass[b] = am_explicit_[b] - am_alpha_[b] * F.drag[b] +
                         scale * am_inertia_[b] * (u_new - u_kernel_[b]);
   }
-  ExchangeTotals t;  // sums in block order
+  ExchangeTotals t;  // sums in block order (with a part: this rank's blocks and cells)
   for (std::size_t b = 0; b < F.beta.size(); ++b) {
+    if (!owns(b)) continue;
     t.drag += F.drag[b], t.pressure += F.pressure[b], t.lift += F.lift[b];
     t.added_mass += F.added_mass[b];
     t.magnitude += norm(F.total(b));
@@ -294,7 +303,8 @@ void Coupler::finish(const FluidView& f_new, double dt_taken) {
   t.exchanged =
       opt_.two_way ? (opt_.pressure_reaction ? t.on_blocks : t.on_blocks - t.pressure) : Vec3{};
   t.on_fluid = opt_.two_way ? fluid_force_total(*this, f_new) : Vec3{};
-  for (const Vec3& q : F.torque) t.torque += q;
+  for (std::size_t b = 0; b < F.torque.size(); ++b)
+    if (owns(b)) t.torque += F.torque[b];
   t.unheld_torque = unheld_torque_;
   totals_ = t;
 }

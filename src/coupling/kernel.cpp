@@ -59,9 +59,15 @@ const ModelRegistry<FractionKernel>& fraction_kernels() {
   return r;
 }
 
+double kernel_half_width(const uwb::Grid& g, const KernelOptions& opt, int axis, double x,
+                         double diameter) {
+  return std::max(0.5 * opt.width * diameter, opt.min_cells * local_width(g, axis, x));
+}
+
 void build_stencils(const uwb::Grid& g, std::span<const std::uint8_t> solid,
                     std::span<const Vec3> position, std::span<const double> diameter,
-                    const FractionKernel& shape, const KernelOptions& opt, Stencils& out) {
+                    const FractionKernel& shape, const KernelOptions& opt, Stencils& out,
+                    std::span<const std::uint8_t> only) {
   const std::size_t n = position.size();
   out.offset.assign(1, 0);
   out.cell.clear();
@@ -71,12 +77,14 @@ void build_stencils(const uwb::Grid& g, std::span<const std::uint8_t> solid,
     const Vec3 x = position[p];
     if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
       throw Error(fmt::format("coupling: block {} has a non-finite position", p));
-    int first[3];
-    for (int a = 0; a < 3; ++a) {
-      const double h =
-          std::max(0.5 * opt.width * diameter[p], opt.min_cells * local_width(g, a, x[a]));
-      axis_weights(g, shape, a, x[a], h, first[a], w[a]);
+    if (!only.empty() && !only[p]) {
+      out.offset.push_back(out.cell.size());
+      continue;
     }
+    int first[3];
+    for (int a = 0; a < 3; ++a)
+      axis_weights(g, shape, a, x[a], kernel_half_width(g, opt, a, x[a], diameter[p]), first[a],
+                   w[a]);
     const std::size_t begin = out.cell.size();
     double sum = 0;
     for (std::size_t k = 0; k < w[2].size(); ++k)

@@ -16,6 +16,8 @@
 // it is given is what m_eff implies, with the non-fluid forces of the last interval as the
 // estimate of this one's); the fluid acceleration Du/Dt is explicit (the previous interval's).
 // See docs/theory.md, "Added mass".
+#include <array>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -62,6 +64,20 @@ struct ExchangeTotals {
   double unheld_torque = 0;  // sum of |torque| of blocks whose stencil cannot hold the couple
 };
 
+/// A rank's part of a distributed fluid grid, when the coupler's grid is that part (the rank's
+/// cells and its ghost layers): which cells it owns (in the part's indices), whether the part's
+/// ends are the domain's, and how a cell array's ghosts are filled from their owners. The
+/// coupler then handles the blocks whose kernel reaches an owned cell, with their whole stencils,
+/// which must lie in the part (else an Error: the fluid needs more ghost layers). Its sources
+/// are right on the owned cells; its forces on the blocks it handles. With the added mass, give
+/// the exchange every block's applied force (ParticleView::applied_force, each block's owner's
+/// force gathered over the ranks): a block that comes into the part's reach brings its history.
+struct GridPart {
+  std::array<int, 3> own_lo{}, own_hi{};
+  std::array<bool, 3> at_lo{{true, true, true}}, at_hi{{true, true, true}};
+  std::function<void(std::vector<double>&)> exchange;  // fills the ghosts of a cell array
+};
+
 class Coupler {
  public:
   /// `solid`: blocked cells of the fluid grid (may be empty). The grid must outlive the coupler.
@@ -80,6 +96,14 @@ class Coupler {
   void finish(const FluidView& f_new, double dt_taken = 0);
 
   const uwb::Grid& grid() const { return *grid_; }
+  /// Work on a rank's part of the grid (grid_part.cpp); before the first update_fraction().
+  void set_part(GridPart part);
+  /// Blocks whose stencil reaches an owned cell (their forces are computed here), and blocks
+  /// whose centre lies in an owned cell (this rank's: their forces are its to report; the
+  /// totals() sum over them and the owned cells). Every block on one rank.
+  bool handles(std::size_t block) const { return !part_ || handled_[block]; }
+  bool owns(std::size_t block) const { return !part_ || owned_[block]; }
+  bool owns_cell(int i, int j, int k) const;  // cell (i, j, k) of grid() is an owned one
   const CouplingOptions& options() const { return opt_; }
   std::span<const std::uint8_t> solid() const { return solid_; }
   const Stencils& stencils() const { return stencils_; }
@@ -105,6 +129,8 @@ class Coupler {
   void load(const checkpoint::Reader& r, const std::string& prefix);
 
  private:
+  /// The handled and owned blocks at the blocks' positions (grid_part.cpp).
+  void classify_blocks(const ParticleView& p);
   /// Resets the per-block arrays of an exchange of n blocks.
   void reset_forces(const ParticleView& p, bool accel);
   /// Every force on block b; not thread-shared (writes only block b's entries). Returns false
@@ -144,6 +170,8 @@ class Coupler {
   double dt_ = 0;  // the exchange's interval (0: no accelerations yet)
   double unheld_torque_ = 0;
   bool has_prev_ = false, has_fraction_ = false;
+  std::unique_ptr<GridPart> part_;                // none: the whole grid
+  std::vector<std::uint8_t> handled_, owned_;  // per block, with a part
 };
 
 }  // namespace uwb::coupling

@@ -42,11 +42,17 @@ class FractionKernel {
 /// raised_cosine (the kernel is C1, its integral C2).
 const ModelRegistry<FractionKernel>& fraction_kernels();
 
+/// The kernel's half-width along `axis` for a block of force diameter d at x (m).
+double kernel_half_width(const uwb::Grid& g, const KernelOptions& opt, int axis, double x,
+                         double diameter);
+
 /// Build the stencils of all blocks (positions, force diameters) with the kernel `shape` (of
-/// opt.shape, built once by the caller). `solid` may be empty.
+/// opt.shape, built once by the caller). `solid` may be empty. With `only` (one flag a block),
+/// the others get an empty stencil (a rank's part of the grid: the blocks that reach it).
 void build_stencils(const uwb::Grid& g, std::span<const std::uint8_t> solid,
                     std::span<const Vec3> position, std::span<const double> diameter,
-                    const FractionKernel& shape, const KernelOptions& opt, Stencils& out);
+                    const FractionKernel& shape, const KernelOptions& opt, Stencils& out,
+                    std::span<const std::uint8_t> only = {});
 
 /// per_cell[c] += sum_p value[p] w_pc  (a volume or a force; the sum over cells is exact).
 void deposit(const Stencils& s, std::span<const double> value, std::span<double> per_cell);
