@@ -170,7 +170,7 @@ class Coupler {
   double dt_ = 0;  // the exchange's interval (0: no accelerations yet)
   double unheld_torque_ = 0;
   bool has_prev_ = false, has_fraction_ = false;
-  std::unique_ptr<GridPart> part_;                // none: the whole grid
+  std::unique_ptr<GridPart> part_;             // none: the whole grid
   std::vector<std::uint8_t> handled_, owned_;  // per block, with a part
 };
 
