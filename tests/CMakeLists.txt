@@ -88,13 +88,28 @@ endforeach()
 foreach(n 2 3)
   add_test(NAME mpi.fluid_tank_np${n}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/fluid_ranks_np${n} ${n}
+                   ${CMAKE_CURRENT_BINARY_DIR}/fluid_ranks_np${n} ${n} fluid.pvd
                    ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml --set fluid.end_time=0.003
                    --set output.vtk_interval=0.001)
   # No PROCESSORS: ctest would wait for every slot to be free and run it alone at the end (the
   # oversubscribed ranks share the cores with whatever else runs); COST starts it early.
   set_tests_properties(mpi.fluid_tank_np${n} PROPERTIES LABELS mpi COST 40)
 endforeach()
+# The coupled kind: the fluid distributed, the DEM whole on each rank, the coupler on each rank's
+# part; a gas charge in a stack of 216 blocks, its first 0.8 ms. The summary agrees to 1e-9; the
+# series to 3e-10 of their scale but for one step at 0.22 ms (5e-9 of the force scale: a threshold
+# of the schemes crossed one way on one rank count, the other on another), hence 1e-8 for them.
+# Beyond 1 ms the stack's collisions amplify the ranks' round-off tenfold every 0.1 ms.
+foreach(n 2 3)
+  add_test(NAME mpi.coupled_stack_np${n}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/coupled_ranks_np${n} ${n} vtk/fluid.pvd
+                   ${PROJECT_SOURCE_DIR}/cases/coupling_charge_stack.toml --set run.end_time=0.0008
+                   --set run.output_interval=0.0002)
+  set_tests_properties(mpi.coupled_stack_np${n} PROPERTIES LABELS mpi COST 30
+                       ENVIRONMENT SERIES_REL=1e-8)
+endforeach()
+set_tests_properties(mpi.coupled_stack_np2 PROPERTIES LABELS "mpi;slow")
 # Sanitized, 3 ranks (cuts along two axes: every kind of ghost) cover the halo code.
 set_tests_properties(mpi.fluid_tank_np2 PROPERTIES LABELS "mpi;slow")
 # Exact restart (issue 18): stopped at several step boundaries (the settle, the shot's start,

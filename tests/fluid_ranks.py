@@ -1,6 +1,6 @@
-# Opens two fluid runs' VTK frames with ParaView's readers (pvpython): one run on one rank (.vtr frames), one
-# distributed (.pvtr frames of one piece per rank), frame by frame from their .pvd indexes. Each
-# distributed frame must read as one grid of the whole cell count, and its cell fields must equal
+# Opens two runs' fluid VTK frames with ParaView's readers (pvpython): one run on one rank (.vtr
+# frames), one distributed (.pvtr frames of one piece per rank), frame by frame from their .pvd indexes. Each
+# distributed frame must read as one grid of the whole cell count, and every cell field must equal
 # the one-rank run's (float32 output: to 1e-6 of the field's largest magnitude).
 # Usage: pvpython fluid_ranks.py ONE_RANK.pvd DISTRIBUTED.pvd CELLS
 import os
@@ -10,9 +10,6 @@ import xml.etree.ElementTree as ET
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPRectilinearGridReader, vtkXMLRectilinearGridReader
-
-FIELDS = ("pressure", "water_fraction", "velocity", "charge_gas_fraction", "solid")
-
 
 def frames(pvd):
     base = os.path.dirname(pvd)
@@ -28,7 +25,8 @@ def read(path):
     r.Update()
     data = r.GetOutput()
     cells = data.GetCellData()
-    return {k: vtk_to_numpy(cells.GetArray(k)).astype(float) for k in FIELDS}, data.GetNumberOfCells()
+    names = [cells.GetArrayName(i) for i in range(cells.GetNumberOfArrays())]
+    return {k: vtk_to_numpy(cells.GetArray(k)).astype(float) for k in names}, data.GetNumberOfCells()
 
 
 one, dist, cells = frames(sys.argv[1]), frames(sys.argv[2]), int(sys.argv[3])
@@ -41,7 +39,9 @@ for (t, fa), (_, fb) in zip(one, dist):
     (a, na), (b, nb) = read(fa), read(fb)
     if na != cells or nb != cells:
         sys.exit(f"t = {t}: {na} and {nb} cells, expected {cells}")
-    for name in FIELDS:
+    if a.keys() != b.keys():
+        sys.exit(f"t = {t}: fields {sorted(a)} vs {sorted(b)}")
+    for name in a:
         err = float(np.abs(a[name] - b[name]).max()) / max(float(np.abs(a[name]).max()), 1e-30)
         worst = max(worst, err)
         if err > 1e-6:

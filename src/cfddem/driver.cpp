@@ -31,10 +31,8 @@ CoupledDriver::CoupledDriver(dem::System& dem, fluid::Solver& fluid, CoupledOpti
       coupler_(fluid.grid(), fluid.solid(), with_gravity(opt_.coupling, fluid)),
       held_(opt_.hold) {
   opt_.coupling = coupler_.options();
-  // The coupler maps blocks to the cells of one grid (issue 17: not yet a rank's part of it).
-  if (fluid.comm().size() > 1)
-    throw Error(fmt::format("coupled: the fluid runs on {} MPI ranks; the coupling needs it on one",
-                            fluid.comm().size()));
+  ranks_ = fluid.comm().size();
+  if (ranks_ > 1) set_part();
   if (opt_.dem_steps_per_fluid_step < 1)
     throw Error("coupled: DEM steps per fluid step must be >= 1");
   if (fluid.params().eps_min > opt_.coupling.kernel.eps_min)
@@ -75,7 +73,9 @@ void CoupledDriver::prime_fraction() {
 
 void CoupledDriver::exchange() {
   coupling::ParticleView p = blocks_.view(*dem_);
-  if (held_.mode() == coupling::HoldMode::ramp && held_.size() == p.size()) {
+  // On several ranks the added mass's history is the held force of every block (a block that
+  // comes into a rank's part was not its to compute before), as the ramp's always is.
+  if ((held_.mode() == coupling::HoldMode::ramp || ranks_ > 1) && held_.size() == p.size()) {
     applied_.resize(p.size());  // the added mass needs the force the DEM was given
     for (std::size_t b = 0; b < p.size(); ++b) applied_[b] = held_.mean_force(b);
     p.applied_force = applied_;
@@ -87,7 +87,8 @@ void CoupledDriver::exchange() {
 
 void CoupledDriver::hold_forces(double dt) {
   coupler_.finish(flow_.view(*fluid_), dt);
-  const auto& F = coupler_.forces();
+  if (ranks_ > 1) gather_forces();
+  const auto& F = forces();
   const std::size_t n = F.beta.size();
   std::vector<Vec3> force(n), torque(n);
   for (std::size_t b = 0; b < n; ++b) force[b] = F.total(b), torque[b] = F.torque[b];

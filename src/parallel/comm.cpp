@@ -49,6 +49,23 @@ double Comm::sum_in_rank_order(double partial) const {
   return s;
 }
 
+void Comm::sum_in_rank_order(std::vector<double>& partial) const {
+  if (size_ == 1) return;
+  const std::size_t n = partial.size();
+  std::vector<double> all(n * size_);
+  MPI_Allgather(partial.data(), int(n), MPI_DOUBLE, all.data(), int(n), MPI_DOUBLE, comm_);
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = 0;
+    for (int r = 0; r < size_; ++r) s += all[r * n + i];
+    partial[i] = s;
+  }
+}
+
+void Comm::sum_owned(std::vector<double>& values) const {
+  if (size_ == 1) return;
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_SUM, comm_);
+}
+
 double Comm::min(double v) const {
   double r = v;
   MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MIN, comm_);

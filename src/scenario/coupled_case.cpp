@@ -6,14 +6,15 @@
 
 #include <cmath>
 
+#include "case_checks.hpp"
+#include "fluid_frame.hpp"
 #include "uwblast/analysis/plot.hpp"
 #include "uwblast/cfddem/case_section.hpp"
 #include "uwblast/cfddem/driver.hpp"
 #include "uwblast/core/log.hpp"
+#include "uwblast/core/run_control.hpp"
 #include "uwblast/dem/case_section.hpp"
 #include "uwblast/scenario/kind.hpp"
-#include "uwblast/core/run_control.hpp"
-#include "case_checks.hpp"
 #include "uwblast/scenario/sanity.hpp"
 
 namespace uwb::scenario {
@@ -132,21 +133,21 @@ dem::System build_blocks(const config::Table& cfg) {
 void write_frame(const std::filesystem::path& dir, int frame, const CoupledDriver& drv,
                  const dem::System& dm, const fluid::Solver& fl, vtk::PvdSeries& pvd_blocks,
                  vtk::PvdSeries& pvd_fluid) {
-  const std::string bn = fmt::format("blocks_{:04d}.vtu", frame),
-                    fn = fmt::format("fluid_{:04d}.vtr", frame);
+  const std::string bn = fmt::format("blocks_{:04d}.vtu", frame);
   auto fields = drv.block_fields();
   std::vector<Vec3> vel(dm.velocity().begin(), dm.velocity().end());
   fields.push_back(vtk::Field::vector("velocity", vel));
   if (frame == 0) fields = {vtk::Field::vector("velocity", vel)};  // no exchange yet
-  vtk::write_points(dir / "vtk" / bn, dm.position(), fields);
+  if (fl.comm().root()) vtk::write_points(dir / "vtk" / bn, dm.position(), fields);
   auto cells = frame ? coupling::cell_fields(drv.coupler()) : std::vector<vtk::Field>{};
   cells.push_back(
       vtk::Field::scalar("alpha", std::vector<float>(fl.alpha().begin(), fl.alpha().end())));
   cells.push_back(vtk::Field::scalar(
       "pressure", std::vector<float>(fl.pressure().begin(), fl.pressure().end())));
   cells.push_back(vtk::Field::vector("velocity", fl.velocity()));
-  const auto& g = fl.grid();
-  vtk::write_rectilinear(dir / "vtk" / fn, g.nodes(0), g.nodes(1), g.nodes(2), cells);
+  // The .pvd sits in vtk/ beside its frames.
+  const std::string fn =
+      write_fluid_frame(fl, dir, fmt::format("fluid_{:04d}", frame), cells).substr(4);
   pvd_blocks.add(drv.time(), bn), pvd_fluid.add(drv.time(), fn);
 }
 
@@ -167,14 +168,21 @@ nlohmann::json run(const config::Table& cfg, const RunContext& ctx) {
   const auto& r = cfg.sub("run");
   const CoupledOptions opt = cfddem::coupled_options(cfg.sub("coupling"));
   dem::System dm = build_blocks(cfg);
-  fluid::Solver fl(tank_grid(t), fluid_params(cfg, opt, dm.dt()));
+  // On several ranks each holds its part of the fluid with the ghosts the coupling kernel needs
+  // (a block reaching an owned cell brings its whole stencil); the DEM runs whole on each.
+  const double cell = t.real("cell"), d_max = dm.equivalent_diameter().front();
+  const double h =
+      std::max(0.5 * opt.coupling.kernel.width * d_max, opt.coupling.kernel.min_cells * cell);
+  const int ghosts = int(std::ceil(2 * h / cell)) + 2;
+  fluid::Solver fl(tank_grid(t), fluid_params(cfg, opt, dm.dt()), ctx.comm, ghosts);
   CoupledDriver drv(dm, fl, opt);
-  coupling::TotalsSeries totals(ctx.out_dir / "series" / "coupling_forces.csv");
-  output::CsvSeries blocks(
-      ctx.out_dir / "series" / "blocks.csv",
-      {"t_s", "mean_vx_mps", "mean_vy_mps", "mean_vz_mps", "max_speed_mps", "kinetic_J"});
-  vtk::PvdSeries pvd_blocks(ctx.out_dir / "vtk" / "blocks.pvd"),
-      pvd_fluid(ctx.out_dir / "vtk" / "fluid.pvd");
+  auto at = [&](const std::filesystem::path& p) {  // rank 0 writes the run's files
+    return ctx.comm.root() ? ctx.out_dir / p : std::filesystem::path();
+  };
+  coupling::TotalsSeries totals(at("series/coupling_forces.csv"));
+  output::CsvSeries blocks(at("series/blocks.csv"), {"t_s", "mean_vx_mps", "mean_vy_mps",
+                                                     "mean_vz_mps", "max_speed_mps", "kinetic_J"});
+  vtk::PvdSeries pvd_blocks(at("vtk/blocks.pvd")), pvd_fluid(at("vtk/fluid.pvd"));
   double worst = 0, max_speed = 0;
   drv.on_step([&](const CoupledDriver& d) {
     const auto& T = d.totals();
@@ -207,7 +215,7 @@ nlohmann::json run(const config::Table& cfg, const RunContext& ctx) {
     sanity.check(dm);
   }
   prog.finish(drv.time(), drv.fluid_steps());
-  plot_forces(ctx.out_dir);
+  if (ctx.comm.root()) plot_forces(ctx.out_dir);
 
   const auto& tm = drv.timings();
   nlohmann::json s;
@@ -229,7 +237,10 @@ nlohmann::json run(const config::Table& cfg, const RunContext& ctx) {
 Kind coupled_kind() {
   return {"coupled",
           "Blocks in a water tank with the CFD–DEM coupling (settling, stacks, a gas charge)",
-          schema, run, check_coupled_case};
+          schema,
+          run,
+          check_coupled_case,
+          true};
 }
 
 }  // namespace uwb::scenario

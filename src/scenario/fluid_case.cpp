@@ -9,6 +9,7 @@
 #include <ctime>
 
 #include "case_checks.hpp"
+#include "fluid_frame.hpp"
 #include "uwblast/analysis/plot.hpp"
 #include "uwblast/core/checkpoint.hpp"
 #include "uwblast/core/error.hpp"
@@ -114,54 +115,24 @@ uwb::Grid make_grid(const config::Table& c) {
   return uwb::Grid(nodes[0], nodes[1], nodes[2]);
 }
 
-// The cell fields of a frame, over this rank's own cells.
-std::vector<vtk::Field> frame_fields(const fluid::Solver& s) {
-  std::vector<float> a, p, e, rg, tag;
-  std::vector<std::int32_t> solid;
-  std::vector<Vec3> u;
-  const auto v = s.velocity();
-  for (std::size_t c = 0; c < s.grid().cells(); ++c) {
-    if (!s.owns(c)) continue;
-    a.push_back(float(s.alpha()[c])), p.push_back(float(s.pressure()[c]));
-    e.push_back(float(s.eps()[c])), rg.push_back(float(s.gas_density(c)));
-    tag.push_back(float(s.charge_fraction()[c])), solid.push_back(s.solid()[c]);
-    u.push_back(v[c]);
-  }
-  return {vtk::Field::scalar("water_fraction", a), vtk::Field::scalar("pressure", p),
-          vtk::Field::vector("velocity", u),       vtk::Field::scalar("eps", e),
-          vtk::Field::scalar("gas_density", rg),   vtk::Field::scalar("charge_gas_fraction", tag),
-          vtk::Field::ints("solid", solid)};
-}
-
-// One .vtr; on several ranks one piece per rank and the .pvtr that ParaView opens as one grid.
+// The cell fields of a frame (over this rank's cells).
 void write_frame(const fluid::Solver& s, const std::filesystem::path& dir, int frame,
                  vtk::PvdSeries& pvd) {
-  const auto fields = frame_fields(s);
-  const auto& g = s.global_grid();
-  const auto& d = s.decomposition();
-  if (d.ranks() == 1) {
-    const std::string name = fmt::format("fluid_{:05d}.vtr", frame);
-    vtk::write_rectilinear(dir / "vtk" / name, g.nodes(0), g.nodes(1), g.nodes(2), fields);
-    pvd.add(s.time(), "vtk/" + name);
-    return;
+  const std::size_t n = s.grid().cells();
+  std::vector<float> a(n), p(n), e(n), rg(n), tag(n);
+  std::vector<std::int32_t> solid(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    a[c] = float(s.alpha()[c]), p[c] = float(s.pressure()[c]), e[c] = float(s.eps()[c]);
+    rg[c] = float(s.gas_density(c)), tag[c] = float(s.charge_fraction()[c]),
+    solid[c] = s.solid()[c];
   }
-  auto piece_name = [&](int r) { return fmt::format("fluid_{:05d}_{}.vtr", frame, r); };
-  const auto& own = s.owned_box();
-  std::array<std::vector<double>, 3> nodes;
-  for (int a = 0; a < 3; ++a)
-    nodes[a].assign(g.nodes(a).begin() + own.lo[a], g.nodes(a).begin() + own.hi[a] + 1);
-  const std::array<int, 3> whole{g.nx(), g.ny(), g.nz()};
-  vtk::write_rectilinear_piece(dir / "vtk" / piece_name(s.comm().rank()), nodes[0], nodes[1],
-                               nodes[2], own.lo, whole, fields);
-  if (!s.comm().root()) return;
-  std::vector<vtk::RectilinearPiece> pieces;
-  for (int r = 0; r < d.ranks(); ++r) {
-    const auto& b = d.box(r);
-    pieces.push_back({piece_name(r), b.lo, {b.n(0), b.n(1), b.n(2)}});
-  }
-  const std::string name = fmt::format("fluid_{:05d}.pvtr", frame);
-  vtk::write_parallel_rectilinear(dir / "vtk" / name, whole, pieces, fields);
-  pvd.add(s.time(), "vtk/" + name);
+  pvd.add(s.time(),
+          write_fluid_frame(
+              s, dir, fmt::format("fluid_{:05d}", frame),
+              {vtk::Field::scalar("water_fraction", a), vtk::Field::scalar("pressure", p),
+               vtk::Field::vector("velocity", s.velocity()), vtk::Field::scalar("eps", e),
+               vtk::Field::scalar("gas_density", rg),
+               vtk::Field::scalar("charge_gas_fraction", tag), vtk::Field::ints("solid", solid)}));
 }
 
 fluid::GasRegion gas_region(const config::Table& r) {

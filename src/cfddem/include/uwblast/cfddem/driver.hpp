@@ -63,13 +63,19 @@ class CoupledDriver {
   long long fluid_steps() const { return fluid_steps_; }
   long long dem_steps() const { return dem_->steps(); }
   const coupling::Coupler& coupler() const { return coupler_; }
-  const coupling::ExchangeTotals& totals() const { return coupler_.totals(); }
+  /// The latest exchange's forces on every block and its momentum balance. On several ranks (a
+  /// distributed fluid; the DEM runs whole on each) the coupler works on the rank's part of the
+  /// grid, and these are gathered from each block's and cell's owner: the same on every rank.
+  const coupling::BlockForces& forces() const { return ranks_ > 1 ? forces_ : coupler_.forces(); }
+  const coupling::ExchangeTotals& totals() const {
+    return ranks_ > 1 ? totals_ : coupler_.totals();
+  }
   const CoupledTimings& timings() const { return timings_; }
   const CoupledOptions& options() const { return opt_; }
   /// Largest ratio of the coupling interval to the block response time seen so far.
   double max_interval_ratio() const { return max_ratio_; }
   /// Per-block coupling forces for the particle VTK (see coupling::block_fields).
-  std::vector<vtk::Field> block_fields() const { return coupling::block_fields(coupler_.forces()); }
+  std::vector<vtk::Field> block_fields() const { return coupling::block_fields(forces()); }
   /// Called after every interval (e.g. to add a row to a TotalsSeries or write output).
   void on_step(std::function<void(const CoupledDriver&)> f) { callback_ = std::move(f); }
 
@@ -87,6 +93,9 @@ class CoupledDriver {
   void hold_forces(double dt);
   /// (5): the DEM steps up to the fluid time with the held (or ramped) forces.
   void catch_up_dem();
+  /// On several ranks: every block's forces and the totals from their owners (driver_ranks.cpp).
+  void gather_forces();
+  void set_part();
 
   dem::System* dem_;
   fluid::Solver* fluid_;
@@ -103,6 +112,9 @@ class CoupledDriver {
   long long steps_timed_ = 0;  // the steps of timings_ (this driver's, not a resumed run's)
   CoupledTimings timings_;
   std::function<void(const CoupledDriver&)> callback_;
+  int ranks_ = 1;
+  coupling::BlockForces forces_;     // gathered (several ranks)
+  coupling::ExchangeTotals totals_;  // summed in rank order (several ranks)
 };
 
 }  // namespace uwb::cfddem

@@ -28,6 +28,11 @@ class Comm {
 
   /// The sum of every rank's `partial`, added in rank order (identical bits on every rank).
   double sum_in_rank_order(double partial) const;
+  /// The same for each entry of `partial`, in place (one gather for all of them).
+  void sum_in_rank_order(std::vector<double>& partial) const;
+  /// Each entry summed over the ranks, in place, where at most one rank's entry is not zero (a
+  /// value its owner computed, the others' zero): exact, in any order.
+  void sum_owned(std::vector<double>& values) const;
   double min(double v) const;
   double max(double v) const;
   long long sum(long long v) const;

@@ -1,0 +1,60 @@
+// The coupled driver over MPI ranks: the fluid is distributed, the DEM runs whole on every rank,
+// and the coupler works on the rank's part of the grid. Every block's forces come from the rank
+// that owns it (its centre's cell), so every rank's DEM gets the same forces, bit for bit.
+#include "uwblast/cfddem/driver.hpp"
+
+namespace uwb::cfddem {
+
+void CoupledDriver::set_part() {
+  const fluid::Solver& f = *fluid_;
+  coupling::GridPart part;
+  const auto &own = f.owned_box(), &st = f.stored_box();
+  const auto& g = f.global_grid();
+  for (int a = 0; a < 3; ++a) {
+    part.own_lo[a] = own.lo[a] - st.lo[a], part.own_hi[a] = own.hi[a] - st.lo[a];
+    part.at_lo[a] = st.lo[a] == 0, part.at_hi[a] = st.hi[a] == g.n(a);
+  }
+  part.exchange = [fl = fluid_](std::vector<double>& a) { fl->exchange(a); };
+  coupler_.set_part(std::move(part));
+}
+
+namespace {
+// The blocks' arrays, each block's entries from its owner (the others' zeroed), summed over the
+// ranks: exact, whatever the order.
+void gather(const par::Comm& comm, const coupling::Coupler& c, std::vector<Vec3>& v) {
+  std::vector<double> flat(3 * v.size(), 0.0);
+  for (std::size_t b = 0; b < v.size(); ++b)
+    if (c.owns(b)) flat[3 * b] = v[b].x, flat[3 * b + 1] = v[b].y, flat[3 * b + 2] = v[b].z;
+  comm.sum_owned(flat);
+  for (std::size_t b = 0; b < v.size(); ++b) v[b] = {flat[3 * b], flat[3 * b + 1], flat[3 * b + 2]};
+}
+void gather(const par::Comm& comm, const coupling::Coupler& c, std::vector<double>& v) {
+  for (std::size_t b = 0; b < v.size(); ++b)
+    if (!c.owns(b)) v[b] = 0;
+  comm.sum_owned(v);
+}
+}  // namespace
+
+void CoupledDriver::gather_forces() {
+  const par::Comm& comm = fluid_->comm();
+  forces_ = coupler_.forces();
+  for (auto* v : {&forces_.drag, &forces_.pressure, &forces_.lift, &forces_.added_mass,
+                  &forces_.torque, &forces_.slip})
+    gather(comm, coupler_, *v);
+  for (auto* v : {&forces_.beta, &forces_.eps, &forces_.re}) gather(comm, coupler_, *v);
+  // The totals: each rank's over its own blocks and cells, added in rank order.
+  const coupling::ExchangeTotals& t = coupler_.totals();
+  std::vector<double> s;
+  for (const Vec3* v : {&t.on_blocks, &t.on_fluid, &t.exchanged, &t.drag, &t.pressure, &t.lift,
+                        &t.added_mass, &t.torque})
+    s.insert(s.end(), {v->x, v->y, v->z});
+  s.push_back(t.magnitude), s.push_back(t.unheld_torque);
+  comm.sum_in_rank_order(s);
+  std::size_t i = 0;
+  for (Vec3* v : {&totals_.on_blocks, &totals_.on_fluid, &totals_.exchanged, &totals_.drag,
+                  &totals_.pressure, &totals_.lift, &totals_.added_mass, &totals_.torque})
+    *v = {s[i], s[i + 1], s[i + 2]}, i += 3;
+  totals_.magnitude = s[i], totals_.unheld_torque = s[i + 1];
+}
+
+}  // namespace uwb::cfddem
