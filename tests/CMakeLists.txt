@@ -30,6 +30,9 @@ set_tests_properties(validate.dem PROPERTIES LABELS slow)
 # The same for the inlet case (19 s in Release, 97 s sanitized): the inlet's faces and fluxes run
 # sanitized in the fluid's unit tests.
 set_tests_properties(validate.fluid.velocity_inlet PROPERTIES LABELS slow)
+# And the tank bubble (12 s in Release, 64 s sanitized): the fluid's unit and MPI tests run the
+# same solver sanitized.
+set_tests_properties(validate.fluid.tank_bubble PROPERTIES LABELS slow)
 # Known failure, kept visible: the Martin & Moyce surge front at T = 0.62 is 13 % ahead (limit
 # 10 %) on every grid (issue 5). scripts/test.sh leaves the label out; `uwblast validate` shows it.
 add_test(NAME validate.fluid.dam_break COMMAND ${UWB} validate --fast --only fluid.dam_break)
@@ -110,6 +113,18 @@ foreach(n 2 3)
                        ENVIRONMENT SERIES_REL=1e-8)
 endforeach()
 set_tests_properties(mpi.coupled_stack_np2 PROPERTIES LABELS "mpi;slow")
+# The small blast (settle, charge, shot) the same way, its first millisecond: summary to 1e-9,
+# series to 1e-8 (the coupling forces' last sample differs by 4.5e-9 of its value).
+foreach(n 2 3)
+  add_test(NAME mpi.blast_small_np${n}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/blast_ranks_np${n} ${n} vtk/fluid.pvd
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml --set run.end_time=0.001)
+  set_tests_properties(mpi.blast_small_np${n} PROPERTIES LABELS "mpi;blast" COST 30
+                       ENVIRONMENT SERIES_REL=1e-8)
+endforeach()
+# Both in the Release run only: the coupled stack on 3 ranks runs the same code sanitized.
+set_tests_properties(mpi.blast_small_np2 mpi.blast_small_np3 PROPERTIES LABELS "mpi;blast;slow")
 # Sanitized, 3 ranks (cuts along two axes: every kind of ghost) cover the halo code.
 set_tests_properties(mpi.fluid_tank_np2 PROPERTIES LABELS "mpi;slow")
 # Exact restart (issue 18): stopped at several step boundaries (the settle, the shot's start,
@@ -134,11 +149,19 @@ add_restart_test(exact_fluid_tank_np2 restart_exact.sh ${PROJECT_SOURCE_DIR}/cas
                  "30" --set fluid.end_time=0.002)
 set_tests_properties(restart.exact_fluid_tank_np2 PROPERTIES ENVIRONMENT UWB_RANKS=2 COST 20
                      LABELS "restart;mpi;slow")
+# The small blast on 2 ranks, stopped in the settle and in the shot, resumed on 2.
+add_restart_test(exact_blast_small_np2 restart_exact.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml
+                 "2 40" --set run.end_time=0.001)
+set_tests_properties(restart.exact_blast_small_np2 PROPERTIES ENVIRONMENT UWB_RANKS=2 COST 20
+                     LABELS "restart;mpi;slow")
 # kill -9 at 10 random moments of the small blast (10 ms of the shot, a checkpoint every 0.5 ms),
 # each resumed from its last checkpoint.
 add_restart_test(kill9_blast_small kill9_resume.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml
                  5e-4 10 2026 --set run.end_time=0.01)
-set_tests_properties(restart.exact_blast_small restart.exact_blast_vieille PROPERTIES LABELS restart)
+set_tests_properties(restart.exact_blast_small PROPERTIES LABELS restart)
+# The Vieille variant's checkpoint differs by the burn's state only: Release run only (36 s
+# sanitized).
+set_tests_properties(restart.exact_blast_vieille PROPERTIES LABELS "restart;slow")
 # Sanitized runs are ~3x slower: these stay in the Release run.
 set_tests_properties(restart.exact_dem_throw restart.exact_fluid_tank restart.kill9_blast_small
                      PROPERTIES LABELS "restart;slow")

@@ -41,6 +41,11 @@ for (t, fa), (_, fb) in zip(one, dist):
         sys.exit(f"t = {t}: {na} and {nb} cells, expected {cells}")
     if a.keys() != b.keys():
         sys.exit(f"t = {t}: fields {sorted(a)} vs {sorted(b)}")
+    # The density of a gas that fills 1e-9 of a water cell is ill-conditioned (its tag's
+    # round-off over the gas volume); the gas's mass per cell volume is not: compare that.
+    if "gas_density" in a and "water_fraction" in a:
+        for d in (a, b):
+            d["gas_density"] = d["gas_density"] * (1 - d["water_fraction"])
     for name in a:
         err = float(np.abs(a[name] - b[name]).max()) / max(float(np.abs(a[name]).max()), 1e-30)
         worst = max(worst, err)

@@ -10,9 +10,11 @@
 set -euo pipefail
 uwb=$1 src=$2 out=$3 case=$4 stops=$5
 shift 5
+stop_uwb=$uwb
 if [ "${UWB_RANKS:-1}" -gt 1 ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-  uwb="mpirun --allow-run-as-root -np $UWB_RANKS -x UWBLAST_STOP_AT_BOUNDARY $uwb"
+  stop_uwb="mpirun --allow-run-as-root -np $UWB_RANKS -x UWBLAST_STOP_AT_BOUNDARY $uwb"
+  uwb="mpirun --allow-run-as-root -np $UWB_RANKS $uwb"
 fi
 rm -rf "$out"
 mkdir -p "$out"
@@ -20,7 +22,7 @@ $uwb -q run "$case" --out "$out/through" --threads 1 "$@" > /dev/null
 for n in $stops; do
   run="$out/stop_$n"
   rc=0
-  UWBLAST_STOP_AT_BOUNDARY=$n $uwb -q run "$case" --out "$run" --threads 1 "$@" \
+  UWBLAST_STOP_AT_BOUNDARY=$n $stop_uwb -q run "$case" --out "$run" --threads 1 "$@" \
     > /dev/null 2> "$out/stop_$n.log" || rc=$?
   if [ "$rc" -ne 143 ]; then
     echo "stop at boundary $n: exit code $rc, expected 143"; cat "$out/stop_$n.log"; exit 1

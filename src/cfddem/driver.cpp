@@ -144,7 +144,11 @@ double CoupledDriver::step(double dt_cap) {
 
 void CoupledDriver::advance_to(double t, Progress* progress) {
   const double dt_dem = dem_->dt();
-  while (fluid_->time() < t - 0.5 * dt_dem && !run_control::at_step_boundary(fluid_->time())) {
+  auto stop = [&] {  // every rank stops at the same step (a signal reaches each at its own)
+    const bool s = run_control::at_step_boundary(fluid_->time());
+    return ranks_ > 1 ? fluid_->comm().max(s ? 1.0 : 0.0) > 0 : s;
+  };
+  while (fluid_->time() < t - 0.5 * dt_dem && !stop()) {
     step(t - fluid_->time());
     if (progress) progress->update(fluid_->time(), fluid_steps_);
   }

@@ -3,7 +3,17 @@
 // that owns it (its centre's cell), so every rank's DEM gets the same forces, bit for bit.
 #include "uwblast/cfddem/driver.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace uwb::cfddem {
+
+int coupling_ghost_layers(const CoupledOptions& o, const std::vector<double>& diameters,
+                          double cell) {
+  const double d = diameters.empty() ? 0.0 : *std::max_element(diameters.begin(), diameters.end());
+  const double h = std::max(0.5 * o.coupling.kernel.width * d, o.coupling.kernel.min_cells * cell);
+  return std::max(int(fluid::Solver::kGhost), int(std::ceil(2 * h / cell)) + 2);
+}
 
 void CoupledDriver::set_part() {
   const fluid::Solver& f = *fluid_;

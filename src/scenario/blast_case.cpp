@@ -82,7 +82,7 @@ std::optional<std::pair<std::vector<Vec3>, std::vector<Quat>>> settle_stack(cons
   Progress prog("settle", b.settle_time);
   const long long n = std::llround(b.settle_time / settle.dt());
   while (settle.steps() < n) {
-    const bool stop = run_control::at_step_boundary(settle.time());
+    const bool stop = ckpt.stop_here(settle.time());
     ckpt.at_step_boundary(settle.time(), stop, "settle",
                           [&](checkpoint::Writer& w) { settle.save(w, "settle/dem/"); });
     if (stop) return std::nullopt;
@@ -214,7 +214,7 @@ void shoot_to_rest(ShotState& st, const ShotPlan& p, const DemSanity& sanity, Ch
   prog.expect_change_at(p.late_after, "the coupling interval grows then");
   prog.may_end_early("when every block rests");
   while (fluid.time() < p.end_time - 0.5 * dem.dt()) {
-    const bool stop = run_control::at_step_boundary(fluid.time());
+    const bool stop = ckpt.stop_here(fluid.time());
     ckpt.at_step_boundary(fluid.time(), stop, "shot", [&](checkpoint::Writer& w) { st.save(w); });
     if (stop) break;
     if (!loop.late && fluid.time() >= p.late_after) {
@@ -303,13 +303,15 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   const std::vector<Vec3> initial = dem->position();
   const uwb::Grid grid = build_grid(b);
   ChargeLoad::add_region(b, p.fluid);
-  fluid::Solver fluid(grid, p.fluid);
+  fluid::Solver fluid(grid, p.fluid, ctx.comm,
+                      cfddem::coupling_ghost_layers(p.coupled, dem->equivalent_diameter(),
+                                                    b.grid.fine_cell));
   CoupledDriver drv(*dem, fluid, p.coupled);
   const ChargeLoad charge = ChargeLoad::place(b, drv, fluid);  // primes the blocks' eps
 
   const auto& run = c.sub("run");
   BlastRecorder rec(ctx.out_dir, b, initial, dem->tag(), run.real("series_interval"),
-                    run.real("vtk_interval"), run.reals("snapshot_times"));
+                    run.real("vtk_interval"), run.reals("snapshot_times"), ctx.comm.root());
   rec.set_late_vtk_interval(p.late_after, run.real("vtk_interval_late"));
   const DemSanity sanity(*dem, "dem.dt", charge.state.energy);  // from the shot's start
   ShotState st{settled->first, settled->second, *dem, fluid, drv, rec, {}};
@@ -339,7 +341,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
 
 Kind blast_kind() {
   return {"blast", "The underwater bench blast of the reference study (coupled CFD-DEM)",
-          add_blast_schema, run, check_blast_case};
+          add_blast_schema, run, check_blast_case, true};
 }
 
 }  // namespace uwb::scenario

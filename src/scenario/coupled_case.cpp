@@ -170,11 +170,8 @@ nlohmann::json run(const config::Table& cfg, const RunContext& ctx) {
   dem::System dm = build_blocks(cfg);
   // On several ranks each holds its part of the fluid with the ghosts the coupling kernel needs
   // (a block reaching an owned cell brings its whole stencil); the DEM runs whole on each.
-  const double cell = t.real("cell"), d_max = dm.equivalent_diameter().front();
-  const double h =
-      std::max(0.5 * opt.coupling.kernel.width * d_max, opt.coupling.kernel.min_cells * cell);
-  const int ghosts = int(std::ceil(2 * h / cell)) + 2;
-  fluid::Solver fl(tank_grid(t), fluid_params(cfg, opt, dm.dt()), ctx.comm, ghosts);
+  fluid::Solver fl(tank_grid(t), fluid_params(cfg, opt, dm.dt()), ctx.comm,
+                   cfddem::coupling_ghost_layers(opt, dm.equivalent_diameter(), t.real("cell")));
   CoupledDriver drv(dm, fl, opt);
   auto at = [&](const std::filesystem::path& p) {  // rank 0 writes the run's files
     return ctx.comm.root() ? ctx.out_dir / p : std::filesystem::path();

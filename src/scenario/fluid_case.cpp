@@ -247,8 +247,7 @@ LoopTotals time_loop(fluid::Solver& s, double t_end, FluidRecorder& rec, Checkpo
   const std::clock_t cpu0 = std::clock();
   try {
     while (s.time() < t_end - 1e-12) {
-      bool stop = run_control::at_step_boundary(s.time());
-      if (s.comm().size() > 1) stop = s.comm().max(stop ? 1.0 : 0.0) > 0;  // all ranks stop
+      const bool stop = ckpt.stop_here(s.time());
       ckpt.at_step_boundary(s.time(), stop, "fluid",
                             [&](checkpoint::Writer& w) { save_run(w, s, rec, tot); });
       if (stop) break;

@@ -6,6 +6,7 @@
 
 #include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
+#include "uwblast/core/run_control.hpp"
 #include "uwblast/scenario/kind.hpp"
 #include "uwblast/version.hpp"
 
@@ -53,6 +54,11 @@ Checkpointer::~Checkpointer() = default;
 
 std::string Checkpointer::resumed_phase() const {
   return resume_ ? resume_->str("run/phase") : std::string();
+}
+
+bool Checkpointer::stop_here(double t) const {
+  const bool stop = run_control::at_step_boundary(t);
+  return ctx_.comm.size() > 1 ? ctx_.comm.max(stop ? 1.0 : 0.0) > 0 : stop;
 }
 
 void Checkpointer::at_step_boundary(double t, bool stopping, const std::string& phase,

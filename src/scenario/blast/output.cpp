@@ -7,15 +7,24 @@
 #include "uwblast/analysis/plot.hpp"
 #include "uwblast/core/checkpoint.hpp"
 #include "uwblast/core/log.hpp"
+#include "../fluid_frame.hpp"
 
 namespace uwb::scenario::blast {
 
 namespace fs = std::filesystem;
 
+namespace {
+// Where a series is written: nowhere (memory only) on the ranks that do not write.
+fs::path at(const fs::path& dir, const char* file, bool writes) {
+  return writes ? dir / file : fs::path();
+}
+}  // namespace
+
 BlastRecorder::BlastRecorder(fs::path dir, const BlastSetup& b, std::vector<Vec3> initial,
                              std::vector<int> layer, double series_interval, double vtk_interval,
-                             std::vector<double> snapshot_times)
+                             std::vector<double> snapshot_times, bool writes)
     : dir_(std::move(dir)),
+      writes_(writes),
       b_(&b),
       initial_(initial),
       layer_(std::move(layer)),
@@ -26,19 +35,19 @@ BlastRecorder::BlastRecorder(fs::path dir, const BlastSetup& b, std::vector<Vec3
                initial, b.rest_speed),
       events_(front_group(b.geom, b.groups, initial), top_group(b.geom, b.groups, initial), initial,
               b.geom.bench_front, b.geom.block_size),
-      groups_(dir_ / "series" / "groups.csv",
+      groups_(at(dir_, "series/groups.csv", writes),
               {"t_s", "vx_front_mps", "vz_top_mps", "rise_top_m", "moving_blocks"}),
-      bubble_(dir_ / "series" / "bubble.csv",
+      bubble_(at(dir_, "series/bubble.csv", writes),
               {"t_s", "charge_gas_volume_m3", "charge_mean_pressure_Pa", "gas_volume_m3",
                "water_volume_m3"}),
-      energy_(dir_ / "series" / "energy.csv",
+      energy_(at(dir_, "series/energy.csv", writes),
               {"t_s", "block_kinetic_J", "fluid_kinetic_J", "charge_gas_internal_J"}),
-      forces_(dir_ / "series" / "coupling_forces.csv",
+      forces_(at(dir_, "series/coupling_forces.csv", writes),
               {"t_s", "on_blocks_x_N", "on_blocks_y_N", "on_blocks_z_N", "on_fluid_x_N",
                "on_fluid_y_N", "on_fluid_z_N"}),
-      blocks_pvd_(dir_ / "vtk" / "blocks.pvd"),
-      cubes_pvd_(dir_ / "vtk" / "cubes.pvd"),
-      fluid_pvd_(dir_ / "vtk" / "fluid.pvd") {
+      blocks_pvd_(at(dir_, "vtk/blocks.pvd", writes)),
+      cubes_pvd_(at(dir_, "vtk/cubes.pvd", writes)),
+      fluid_pvd_(at(dir_, "vtk/fluid.pvd", writes)) {
   std::sort(snapshots_.begin(), snapshots_.end());
 }
 
@@ -79,7 +88,7 @@ void BlastRecorder::load(const checkpoint::Reader& r, const std::string& p) {
 // stopped would hold.
 void BlastRecorder::remove_stale_snapshots() const {
   const fs::path d = dir_ / "snapshots";
-  if (!fs::exists(d)) return;
+  if (!writes_ || !fs::exists(d)) return;
   for (const auto& e : fs::directory_iterator(d))
     if (snapshot_files_.find(e.path().filename().string() + "\n") == std::string::npos)
       fs::remove(e.path());
@@ -91,7 +100,7 @@ void BlastRecorder::write_snapshot(double t, const std::vector<Vec3>& pos) {
     s += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g}\n", i, layer_[i], t, pos[i].x, pos[i].y,
                      pos[i].z);
   const std::string name = fmt::format("blocks_{:07.1f}ms.csv", t * 1e3);
-  output::atomic_write(dir_ / "snapshots" / name, s);
+  if (writes_) output::atomic_write(dir_ / "snapshots" / name, s);
   snapshot_files_ += name + "\n";
 }
 
@@ -122,13 +131,14 @@ void BlastRecorder::write_vtk(const cfddem::CoupledDriver& drv, const dem::Syste
     f.push_back(vtk::Field::ints("plaster_bonds_intact", intact));
   }
   const std::string bn = fmt::format("blocks_{:05}.vtu", vtk_frame_);
-  vtk::write_points(dir_ / "vtk" / bn, dem.position(), f);
+  if (writes_) vtk::write_points(dir_ / "vtk" / bn, dem.position(), f);
   blocks_pvd_.add(t, bn);
   // The same blocks drawn as the cubes they are (whatever their contact shape), with their data.
   const std::string cn = fmt::format("cubes_{:05}.vtu", vtk_frame_);
   const double h = 0.5 * b_->geom.block_size;
-  vtk::write_boxes(dir_ / "vtk" / cn, dem.position(), dem.orientation(),
-                   std::vector<Vec3>(dem.num_clumps(), Vec3{h, h, h}), f);
+  if (writes_)
+    vtk::write_boxes(dir_ / "vtk" / cn, dem.position(), dem.orientation(),
+                     std::vector<Vec3>(dem.num_clumps(), Vec3{h, h, h}), f);
   cubes_pvd_.add(t, cn);
 
   const auto& g = fl.grid();
@@ -137,13 +147,12 @@ void BlastRecorder::write_vtk(const cfddem::CoupledDriver& drv, const dem::Syste
   for (std::size_t c = 0; c < n; ++c)
     alpha[c] = float(fl.alpha()[c]), p[c] = float(fl.pressure()[c]), eps[c] = float(fl.eps()[c]),
     rho_g[c] = float(fl.gas_density(c));
-  const std::string fn = fmt::format("fluid_{:05}.vtr", vtk_frame_);
-  vtk::write_rectilinear(
-      dir_ / "vtk" / fn, g.nodes(0), g.nodes(1), g.nodes(2),
+  const std::string fn = write_fluid_frame(
+      fl, dir_, fmt::format("fluid_{:05}", vtk_frame_),
       {vtk::Field::scalar("water_fraction", alpha), vtk::Field::scalar("pressure", p),
        vtk::Field::vector("velocity", fl.velocity()), vtk::Field::scalar("fluid_fraction", eps),
        vtk::Field::scalar("gas_density", rho_g)});
-  fluid_pvd_.add(t, fn);
+  fluid_pvd_.add(t, fn.substr(4));  // the .pvd sits in vtk/
   ++vtk_frame_;
 }
 
@@ -185,9 +194,10 @@ void BlastRecorder::sample(const cfddem::CoupledDriver& drv, const dem::System& 
     for (int j = 0; j < g.ny(); ++j)
       for (int i = 0; i < g.nx(); ++i) {
         const auto c = g.index(i, j, k);
-        if (!fl.solid()[c])
+        if (!fl.solid()[c] && fl.owns(c))
           ke_f += 0.5 * fl.density()[c] * norm2(u[c]) * fl.eps()[c] * g.volume(i, j, k);
       }
+  ke_f = fl.comm().sum_in_rank_order(ke_f);
   energy_.add({t, ke_b, ke_f, pg * vg / (fl.params().charge.gamma - 1)});
   const auto& tot = drv.totals();
   forces_.add({t, tot.on_blocks.x, tot.on_blocks.y, tot.on_blocks.z, tot.on_fluid.x, tot.on_fluid.y,
@@ -202,7 +212,7 @@ void BlastRecorder::add_pile_keys(nlohmann::json& o, const std::vector<Vec3>& po
   const double a = G.block_size;
   const auto profile =
       analysis::pile_profile(pos, G.bench_front, a, -G.cavity.x, G.tank.x - G.bench_front);
-  output::atomic_write(dir_ / "pile_profile.csv", analysis::profile_csv(profile));
+  if (writes_) output::atomic_write(dir_ / "pile_profile.csv", analysis::profile_csv(profile));
   const auto th = analysis::thrown_ahead(pos, G.bench_front, G.hole_axis().y, a);
   o["blocks_thrown_ahead"] = th.blocks;
   if (th.blocks > 0) {
@@ -251,7 +261,7 @@ nlohmann::json BlastRecorder::finish(const cfddem::CoupledDriver& drv, const dem
   for (std::size_t i = 0; i < pos.size(); ++i)
     s += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", i, layer_[i],
                      initial_[i].x, initial_[i].y, initial_[i].z, pos[i].x, pos[i].y, pos[i].z);
-  output::atomic_write(dir_ / "blocks.csv", s);
+  if (writes_) output::atomic_write(dir_ / "blocks.csv", s);
 
   const BenchGeometry& G = b_->geom;
   nlohmann::json info;
@@ -268,10 +278,10 @@ nlohmann::json BlastRecorder::finish(const cfddem::CoupledDriver& drv, const dem
                     G.cavity_box().hi.z};
   info["measured"] = {{"front", {10.87, 4.6}}, {"top", {9.26, 5.4}}};
   info["charge_mass_g"] = b_->charge_mass * 1e3;
-  output::atomic_write(dir_ / "figure_info.json", info.dump(2));
+  if (writes_) output::atomic_write(dir_ / "figure_info.json", info.dump(2));
   nlohmann::json o;
   add_pile_keys(o, pos);  // pile_profile.csv, for the figures too
-  analysis::run_plot_script("blast_figures.py", {dir_.string()});
+  if (writes_) analysis::run_plot_script("blast_figures.py", {dir_.string()});
 
   const auto p = analysis::pile_stats(initial_, pos, layer_, G.bench_front, G.hole_axis().y);
   const auto ext = fluid::first_max_then_min(bubble_t_, bubble_v_);

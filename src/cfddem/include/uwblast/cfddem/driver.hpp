@@ -38,6 +38,12 @@ struct CoupledTimings {
   double coupling_s = 0, fluid_s = 0, dem_s = 0;
 };
 
+/// The ghost layers a distributed fluid needs for the coupling (at least the fluid's own): a
+/// block that reaches an owned cell brings its whole kernel stencil (half-width h for the largest
+/// force diameter, on the finest cells `cell`) and its flow sample (two cells more).
+int coupling_ghost_layers(const CoupledOptions& o, const std::vector<double>& diameters,
+                          double cell);
+
 class CoupledDriver {
  public:
   CoupledDriver(dem::System& dem, fluid::Solver& fluid, CoupledOptions opt);

@@ -39,6 +39,9 @@ class Checkpointer {
   const checkpoint::Reader* resume() const { return resume_.get(); }
   /// The phase the resumed run was in (the kind's own name for it), "" for a fresh run.
   std::string resumed_phase() const;
+  /// run_control::at_step_boundary(t), agreed by every rank of the run (a signal reaches each
+  /// at its own step): whether the run stops at this boundary. Collective.
+  bool stop_here(double t) const;
   /// At a step boundary at simulated time t: writes a checkpoint if one is due (an interval of
   /// simulated or of wall time has passed since the last, or `stopping`).
   void at_step_boundary(double t, bool stopping, const std::string& phase, const SaveFn& save);

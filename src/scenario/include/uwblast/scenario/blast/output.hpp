@@ -16,9 +16,11 @@ namespace uwb::scenario::blast {
 
 class BlastRecorder {
  public:
+  /// `writes`: this process writes the run's files (rank 0 of a distributed run; every rank
+  /// still writes its piece of the fluid frames and keeps the series in memory).
   BlastRecorder(std::filesystem::path dir, const BlastSetup& b, std::vector<Vec3> initial,
                 std::vector<int> layer, double series_interval, double vtk_interval,
-                std::vector<double> snapshot_times);
+                std::vector<double> snapshot_times, bool writes = true);
   /// Records what is due at the current time (everything when `force`).
   void sample(const cfddem::CoupledDriver& drv, const dem::System& dem, const fluid::Solver& fluid,
               bool force);
@@ -47,6 +49,7 @@ class BlastRecorder {
   static void visit_state(Self& r, F&& f);
 
   std::filesystem::path dir_;
+  bool writes_ = true;
   const BlastSetup* b_;
   std::vector<Vec3> initial_;
   std::vector<int> layer_;
