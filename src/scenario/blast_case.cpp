@@ -303,9 +303,9 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   const std::vector<Vec3> initial = dem->position();
   const uwb::Grid grid = build_grid(b);
   ChargeLoad::add_region(b, p.fluid);
-  fluid::Solver fluid(grid, p.fluid, ctx.comm,
-                      cfddem::coupling_ghost_layers(p.coupled, dem->equivalent_diameter(),
-                                                    b.grid.fine_cell));
+  fluid::Solver fluid(
+      grid, p.fluid, ctx.comm,
+      cfddem::coupling_ghost_layers(p.coupled, dem->equivalent_diameter(), b.grid.fine_cell));
   CoupledDriver drv(*dem, fluid, p.coupled);
   const ChargeLoad charge = ChargeLoad::place(b, drv, fluid);  // primes the blocks' eps
 
@@ -340,8 +340,9 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
 }  // namespace
 
 Kind blast_kind() {
-  return {"blast", "The underwater bench blast of the reference study (coupled CFD-DEM)",
-          add_blast_schema, run, check_blast_case, true};
+  return {"blast",          "The underwater bench blast of the reference study (coupled CFD-DEM)",
+          add_blast_schema, run,
+          check_blast_case, true};
 }
 
 }  // namespace uwb::scenario

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
+#include "../fluid_frame.hpp"
 #include "uwblast/analysis/plot.hpp"
 #include "uwblast/core/checkpoint.hpp"
 #include "uwblast/core/log.hpp"
-#include "../fluid_frame.hpp"
 
 namespace uwb::scenario::blast {
 
