@@ -75,7 +75,8 @@ set_tests_properties(repose.input_and_angle_cli PROPERTIES LABELS repose)
 add_test(NAME blast.charge_threshold COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
          -DCASES=${PROJECT_SOURCE_DIR}/cases -DOUT=${CMAKE_CURRENT_BINARY_DIR}/blast_threshold
          -P ${CMAKE_CURRENT_SOURCE_DIR}/blast_threshold.cmake)
-set_tests_properties(blast.charge_threshold PROPERTIES LABELS "slow;blast")
+# COST: a fresh build folder has no timings; the longest tests start first (no lone tail).
+set_tests_properties(blast.charge_threshold PROPERTIES LABELS "slow;blast" COST 100)
 add_test(NAME blast.small_scenario COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
          -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/blast_small
          -P ${CMAKE_CURRENT_SOURCE_DIR}/blast_small.cmake)
@@ -125,8 +126,9 @@ foreach(n 2 3)
 endforeach()
 # Both in the Release run only: the coupled stack on 3 ranks runs the same code sanitized.
 set_tests_properties(mpi.blast_small_np2 mpi.blast_small_np3 PROPERTIES LABELS "mpi;blast;slow")
-# Sanitized, 3 ranks (cuts along two axes: every kind of ghost) cover the halo code.
-set_tests_properties(mpi.fluid_tank_np2 PROPERTIES LABELS "mpi;slow")
+# In the Release run only (75 s sanitized): the fluid's MPI unit tests (fluid.pressure_np*: the
+# solver on 1-4 ranks against the whole grid, cell by cell) run the halo code sanitized.
+set_tests_properties(mpi.fluid_tank_np2 mpi.fluid_tank_np3 PROPERTIES LABELS "mpi;slow")
 # Exact restart (issue 18): stopped at several step boundaries (the settle, the shot's start,
 # its middle, after the late switch), resumed, compared with the run that never stopped.
 function(add_restart_test name script)
@@ -175,3 +177,6 @@ add_test(NAME vtk.blocks_in_paraview
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vtk_blocks.sh ${UWB} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/vtk_blocks)
 set_tests_properties(vtk.blocks_in_paraview PROPERTIES SKIP_RETURN_CODE 77)
+# The longest of the rest, started first in a fresh build folder (Release and sanitized).
+set_tests_properties(restart.kill9_blast_small PROPERTIES COST 90)
+set_tests_properties(validate.dem restart.exact_blast_small validate.coupling PROPERTIES COST 60)

@@ -9,7 +9,8 @@ set_source_files_properties(test_blocks.cpp test_bonds.cpp test_dem_checkpoint.c
                             SKIP_UNITY_BUILD_INCLUSION ON)
 # The slow verification case (not in `validate --fast`): the 1331-block stack at rest.
 add_test(NAME validate.dem.stack_at_rest COMMAND ${UWB} validate --only dem.stack_at_rest)
-set_tests_properties(validate.dem.stack_at_rest PROPERTIES LABELS slow TIMEOUT 1800)
+# COST: a fresh build folder has no timings; the longest tests start first (no lone tail).
+set_tests_properties(validate.dem.stack_at_rest PROPERTIES LABELS slow TIMEOUT 1800 COST 100)
 # A short DEM run through the CLI: the throw of the stack, with its VTK series and summary.
 add_test(NAME cli.run_dem_throw COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
          -DCASE=${PROJECT_SOURCE_DIR}/cases/dem_throw_short.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_dem_throw
