@@ -160,7 +160,9 @@ set_tests_properties(restart.exact_blast_small_np2 PROPERTIES ENVIRONMENT UWB_RA
 # each resumed from its last checkpoint.
 add_restart_test(kill9_blast_small kill9_resume.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml
                  5e-4 10 2026 --set run.end_time=0.01)
-set_tests_properties(restart.exact_blast_small PROPERTIES LABELS restart)
+# In the Release run only (71 s sanitized: four reruns); the checkpoint code runs sanitized in
+# the libraries' checkpoint tests (DemCheckpoint, CoupledCheckpoint, the fluid's and core's).
+set_tests_properties(restart.exact_blast_small PROPERTIES LABELS "restart;slow")
 # The Vieille variant's checkpoint differs by the burn's state only: Release run only (36 s
 # sanitized).
 set_tests_properties(restart.exact_blast_vieille PROPERTIES LABELS "restart;slow")
