@@ -10,13 +10,16 @@ namespace {
 
 /// Calls f(manifold, coef index, R*, springs, contact index, other clump or -1 - wall, sign)
 /// for every touching contact of the blocks (pairs with block k as a or b when k >= 0, else
-/// every pair; then the walls of block k, or of every block).
+/// every pair; then the walls of block k, or of every block). With `owned` (over MPI ranks),
+/// the pairs whose block a is this rank's and the walls of its blocks: each contact once.
 template <class F>
-void each_contact(const BlockContacts& bc, const WallSet& ws, double t, int nm, int only, F&& f) {
+void each_contact(const BlockContacts& bc, const WallSet& ws, double t, int nm, int only,
+                  const std::vector<char>* owned, F&& f) {
   const BlockPairs& pl = bc.pairs;
   for (std::size_t p = 0; p < pl.size(); ++p) {
     const int a = pl.a[p], b = pl.b[p];
     if (only >= 0 && a != only && b != only) continue;
+    if (owned && !(*owned)[bc.clump[a]]) continue;
     shape::Manifold m;
     if (shape::collide(bc.box[a], bc.box[b], m) == 0) continue;
     // Seen from block `only` when it is b: the other is a, the normals point to it.
@@ -25,7 +28,7 @@ void each_contact(const BlockContacts& bc, const WallSet& ws, double t, int nm, 
   }
   const BlockWallContacts& wc = bc.walls;
   for (int k = 0; k < static_cast<int>(bc.size()); ++k) {
-    if (only >= 0 && k != only) continue;
+    if ((only >= 0 && k != only) || (owned && !(*owned)[bc.clump[k]])) continue;
     for (int e = wc.slot_start[k]; e < wc.slot_start[k + 1]; ++e) {
       const WallSlot& sl = ws.slots[wc.slot_entry[e]];
       const Wall& w = ws.walls[sl.wall];
@@ -46,7 +49,7 @@ double System::block_elastic_energy() const {
       [&](const auto& normal, const auto& tangential) {
         auto energy =
             law::elastic_energy<std::decay_t<decltype(normal)>, std::decay_t<decltype(tangential)>>;
-        each_contact(blocks_, walls_, time_, nm, -1,
+        each_contact(blocks_, walls_, time_, nm, -1, owned_mask(),
                      [&](const shape::Manifold& m, int coef, double rstar, const SpringTable& sp,
                          std::size_t k, int, double) {
                        for (int i = 0; i < m.count; ++i) {
@@ -63,7 +66,7 @@ double System::block_elastic_energy() const {
 std::size_t System::num_block_contacts() const {
   if (blocks_.size() == 0 || blocks_.walls.slot_start.size() != blocks_.size() + 1) return 0;
   std::size_t n = 0;
-  each_contact(blocks_, walls_, time_, static_cast<int>(materials_.size()), -1,
+  each_contact(blocks_, walls_, time_, static_cast<int>(materials_.size()), -1, owned_mask(),
                [&](const shape::Manifold&, int, double, const SpringTable&, std::size_t, int,
                    double) { ++n; });
   return n;
@@ -79,7 +82,7 @@ std::vector<BlockPointForce> System::block_contact_points(int c) const {
       [&](const auto& normal, const auto& tangential) {
         using L = law::Law<std::decay_t<decltype(normal)>, std::decay_t<decltype(tangential)>,
                            law::NoRolling>;
-        each_contact(blocks_, walls_, time_, nm, k,
+        each_contact(blocks_, walls_, time_, nm, k, nullptr,
                      [&](const shape::Manifold& m, int coef, double rstar, const SpringTable& sp,
                          std::size_t e, int other, double sign) {
                        // The force on this block, as the force pass computes it (no step: dt = 0).

@@ -98,7 +98,8 @@ void System::block_sums() {
   }
   if (walls_.max_speed > 0) {
     double p = 0;  // summed in a fixed order
-    for (double wp : bc.wall_power) p += wp;
+    for (std::size_t k = 0; k < bc.size(); ++k)
+      if (owns(bc.clump[k])) p += bc.wall_power[k];
     work_in_ += dt_ * p;
   }
 }

@@ -44,11 +44,12 @@ void BlockContacts::update_boxes(const ClumpState& cl) {
   }
 }
 
-double BlockContacts::max_motion() const {
+double BlockContacts::max_motion(const std::vector<char>* owned) const {
   const int nb = static_cast<int>(size());
   double m = 0;  // a max is exact in any order
 #pragma omp parallel for schedule(static) reduction(max : m) if (nb > 512)
   for (int k = 0; k < nb; ++k) {
+    if (owned && !(*owned)[clump[k]]) continue;
     // For unit quaternions, the rotation dq = q q_build^-1 turns a point at distance R from the
     // centre by the chord 2 R sin(angle / 2) = 2 R |vec(dq)|.
     const Quat dq = box[k].orientation * conj(q_build[k]);
@@ -59,13 +60,19 @@ double BlockContacts::max_motion() const {
 }
 
 void BlockContacts::rebuild(const ClumpState& cl, const WallSet& ws, double t, double skin,
-                            int num_materials) {
+                            int num_materials, const std::vector<char>* owned,
+                            const std::vector<char>* local) {
   const int nb = static_cast<int>(size());
-  std::vector<Vec3> centre(nb);
+  listed_.clear();
   double bmax = 0;
-  for (int k = 0; k < nb; ++k) centre[k] = box[k].centre, bmax = std::max(bmax, bound[k]);
+  for (int k = 0; k < nb; ++k) {
+    bmax = std::max(bmax, bound[k]);
+    if (!local || (*local)[clump[k]]) listed_.push_back(k);
+  }
+  std::vector<Vec3> centre(listed_.size());
+  for (std::size_t i = 0; i < listed_.size(); ++i) centre[i] = box[listed_[i]].centre;
   cells.build(centre, 2 * bmax + skin);
-  find_pairs(skin);
+  find_pairs(skin, owned);
   // Carry the springs by the key (a, b): both lists are sorted.
   const std::size_t np = new_a_.size(), no = pairs.size();
   SpringTable springs;
@@ -83,26 +90,34 @@ void BlockContacts::rebuild(const ClumpState& cl, const WallSet& ws, double t, d
   pairs.f.assign(np, Vec3{});
   pairs.ta.assign(np, Vec3{});
   pairs.tb.assign(np, Vec3{});
-  pairs.a_start.assign(count_.begin(), count_.begin() + nb + 1);
+  pairs.a_start.assign(nb + 1, 0);
+  for (std::int32_t a : pairs.a) ++pairs.a_start[a + 1];
+  for (int k = 0; k < nb; ++k) pairs.a_start[k + 1] += pairs.a_start[k];
   pair_constants(cl, num_materials);
   index_b_side();
-  wall_candidates(ws, t, skin);
+  wall_candidates(ws, t, skin, owned);
   for (int k = 0; k < nb; ++k) x_build[k] = box[k].centre, q_build[k] = box[k].orientation;
 }
 
-/// Pairs: count, prefix sum, fill (each block a writes its own segment: deterministic), into
-/// new_a_, new_b_ sorted by (a, b); count_ holds the segment starts.
-void BlockContacts::find_pairs(double skin) {
+/// Pairs of the listed blocks (cell-list items i are listed_[i]): count, prefix sum, fill (each
+/// block a writes its own segment: deterministic), into new_a_, new_b_ sorted by (a, b). With
+/// `owned`, a pair of two blocks that are not this rank's is left to their owners.
+void BlockContacts::find_pairs(double skin, const std::vector<char>* owned) {
   auto visit = [&](int i, auto&& emit) {
+    const int a = listed_[i];
     cells.for_each_near(i, [&](int j) {
       if (j <= i) return;
-      const double cut = bound[i] + bound[j] + skin;
-      if (norm2(box[j].centre - box[i].centre) < cut * cut &&
-          shape::gap_bound(box[i], box[j]) < skin)
+      const int b = listed_[j];
+      if (owned && !(*owned)[clump[a]] && !(*owned)[clump[b]]) return;
+      const double cut = bound[a] + bound[b] + skin;
+      if (norm2(box[b].centre - box[a].centre) < cut * cut &&
+          shape::gap_bound(box[a], box[b]) < skin)
         emit(j);
     });
   };
-  fill_half_list(static_cast<int>(size()), visit, count_, new_a_, new_b_, 256, 64);
+  fill_half_list(static_cast<int>(listed_.size()), visit, count_, new_a_, new_b_, 256, 64);
+  for (std::size_t p = 0; p < new_a_.size(); ++p)  // listed_ rises: the order is kept
+    new_a_[p] = listed_[new_a_[p]], new_b_[p] = listed_[new_b_[p]];
 }
 
 void BlockContacts::pair_constants(const ClumpState& cl, int nm) {
@@ -126,14 +141,15 @@ void BlockContacts::index_b_side() {
 }
 
 /// Wall candidates (bounding sphere within the skin); springs carried by (block, slot).
-void BlockContacts::wall_candidates(const WallSet& ws, double t, double skin) {
+void BlockContacts::wall_candidates(const WallSet& ws, double t, double skin,
+                                    const std::vector<char>* owned) {
   const int nb = static_cast<int>(size());
   const int nslot = static_cast<int>(ws.slots.size());
   const BlockWallContacts old = walls;
   walls.slot_start.assign(nb + 1, 0);
   walls.slot_entry.clear();
   for (int k = 0; k < nb; ++k) {
-    for (int s = 0; s < nslot; ++s) {
+    for (int s = 0; s < nslot && (!owned || (*owned)[clump[k]]); ++s) {
       const Wall& w = ws.walls[ws.slots[s].wall];
       Vec3 n;
       if (w.active(t) &&

@@ -156,6 +156,7 @@ void System::save(checkpoint::Writer& w, const std::string& p) const {
   contacts_.save(w, p + "contacts/");
   if (blocks_.size() > 0) blocks_.save(w, p + "blocks/");
   if (bonds_.size() > 0) bonds_.save(w, p + "bonds/");
+  if (ranks_) save_ranks(w, p + "ranks/");
 }
 
 void System::load(const checkpoint::Reader& r, const std::string& p) {
@@ -171,6 +172,7 @@ void System::load(const checkpoint::Reader& r, const std::string& p) {
     blocks_.update_boxes(cl_);  // the poses follow from the clumps
   }
   if (bonds_.size() > 0) bonds_.load(r, p + "bonds/");
+  if (ranks_ || r.has(p + "ranks/size")) load_ranks(r, p + "ranks/");
   time_ = r.real(p + "time");
   steps_ = r.integer(p + "steps");
   rebuilds_ = r.integer(p + "rebuilds");

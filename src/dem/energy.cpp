@@ -1,5 +1,6 @@
 // The energy budget and the contact count, for output and checks (not in the time loop).
 #include "contact_law.hpp"
+#include "distribution.hpp"
 #include "uwblast/dem/system.hpp"
 #include "walls.hpp"
 
@@ -21,7 +22,8 @@ std::size_t System::num_contacts() const {
       if (w.active(time_) && detail::slot_gap(sl, w.shift(time_), sp_.x[s], sp_.radius[s], n) < 0)
         ++k;
     }
-  return k + num_block_contacts();
+  k += num_block_contacts();
+  return ranks_ ? std::size_t(ranks_->comm.sum(static_cast<long long>(k))) : k;
 }
 
 Energies System::energies() const {
@@ -31,6 +33,7 @@ Energies System::energies() const {
   if (!wc.built(num_spheres())) return e;  // not prepared yet
   const int n = static_cast<int>(num_clumps());
   for (int c = 0; c < n; ++c) {
+    if (!owns(c)) continue;
     e.kinetic_translational += 0.5 * cl_.mass[c] * norm2(cl_.vel[c]);
     e.kinetic_rotational += 0.5 * dot(cl_.ang_mom[c], cl_.omega[c]);
     e.potential -= cl_.mass[c] * dot(params_.gravity, cl_.pos[c]);
@@ -63,6 +66,12 @@ Energies System::energies() const {
       laws_->normal, laws_->tangential);
   e.elastic += block_elastic_energy() + bond_elastic_energy();
   e.work_in = work_in_;
+  if (ranks_) {  // each rank's share, added in rank order
+    std::vector<double> v{e.kinetic_translational, e.kinetic_rotational, e.potential, e.elastic,
+                          e.work_in};
+    ranks_->comm.sum_in_rank_order(v);
+    e = {v[0], v[1], v[2], v[3], v[4]};
+  }
   e.dissipated = work_in_ - (e.total() - energy0_);
   return e;
 }

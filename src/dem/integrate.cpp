@@ -118,7 +118,8 @@ double System::first_half(double h) {
     }
   }
   double power = 0;  // summed in a fixed order (deterministic)
-  for (int c = 0; c < n; ++c) power += cl_.power[c];
+  for (int c = 0; c < n; ++c)
+    if (owns(c)) power += cl_.power[c];  // a ghost's is its owner's
   work_in_ += h * power;
   return m2;
 }
@@ -159,12 +160,16 @@ int System::second_half(double h) {
   }
   sleep_.stats.sleeps += fell;
   // Sleepers woken by this step's forces move again from the next step.
-  if (sleep_.n_asleep > 0)
-    for (int c = 0; c < n; ++c)
-      if (sleep_.asleep[c] && sleep_.wake[c]) {
+  if (sleep_.n_asleep > 0) {
+    for (int c = 0; c < n; ++c) {
+      if (!owns(c)) {
+        sleep_.wake[c] = 0;  // a ghost wakes on its owner, which sees the same contact
+      } else if (sleep_.asleep[c] && sleep_.wake[c]) {
         ++(sleep_.wake[c] == 2 ? sleep_.stats.wakes_by_load : sleep_.stats.wakes_by_contact);
         sleep_.wake_clump(c);
       }
+    }
+  }
   return bad < n ? bad : -1;
 }
 

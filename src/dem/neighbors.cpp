@@ -15,12 +15,21 @@ void System::rebuild() {
   ++rebuilds_;
   // A clump that blew up (a far-flung position) stops the run here, before the cell list is
   // sized from the spheres' extent.
-  const int lost = first_lost_clump();
+  const int lost = first_bad_clump(first_lost_clump());
   if (lost >= 0) fail(lost);
+  if (ranks_) {
+    relist_ranks();  // new owners and ghosts: their poses into the boxes
+    blocks_.update_boxes(cl_);
+  }
   contacts_.rebuild(sp_, cl_.mass, walls_, time_, params_.skin,
                     static_cast<int>(materials_.size()));
   if (blocks_.size() > 0)
-    blocks_.rebuild(cl_, walls_, time_, params_.skin, static_cast<int>(materials_.size()));
+    blocks_.rebuild(cl_, walls_, time_, params_.skin, static_cast<int>(materials_.size()),
+                    owned_mask(), local_mask());
+  if (ranks_) {
+    apply_received_springs();
+    sleep_.list_awake(sleeping(), owned_mask());
+  }
   sp_.x_build = sp_.x;
   walls_.build_time = time_;
 }

@@ -7,14 +7,16 @@
 
 namespace uwb::dem {
 
-Recorder::Recorder(std::filesystem::path dir, double vtk_interval, double energy_interval)
+Recorder::Recorder(std::filesystem::path dir, double vtk_interval, double energy_interval,
+                   bool writes)
     : dir_(std::move(dir)),
+      writes_(writes),
       vtk_interval_(vtk_interval),
       energy_interval_(energy_interval),
-      clumps_pvd_(dir_ / "particles" / "clumps.pvd"),
-      spheres_pvd_(dir_ / "particles" / "spheres.pvd"),
-      blocks_pvd_(dir_ / "particles" / "blocks.pvd"),
-      energy_(dir_ / "series" / "dem_energy.csv",
+      clumps_pvd_(writes ? dir_ / "particles" / "clumps.pvd" : ""),
+      spheres_pvd_(writes ? dir_ / "particles" / "spheres.pvd" : ""),
+      blocks_pvd_(writes ? dir_ / "particles" / "blocks.pvd" : ""),
+      energy_(writes ? dir_ / "series" / "dem_energy.csv" : "",
               {"t_s", "kinetic_J", "kinetic_rotational_J", "potential_J", "elastic_J", "work_in_J",
                "dissipated_J", "contacts", "rebuilds"}) {}
 
@@ -33,6 +35,11 @@ void Recorder::sample(const System& sys) {
 }
 
 void Recorder::write_vtk(const System& sys) {
+  if (!writes_) {  // the index only, as the writing rank's
+    clumps_pvd_.add(sys.time(), fmt::format("clumps_{:05d}.vtu", frame_));
+    ++frame_;
+    return;
+  }
   const std::size_t nc = sys.num_clumps();
   std::vector<std::int32_t> id(nc), tag(sys.tag().begin(), sys.tag().end());
   for (std::size_t c = 0; c < nc; ++c) id[c] = static_cast<std::int32_t>(c);

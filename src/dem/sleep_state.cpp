@@ -31,15 +31,19 @@ std::size_t SleepState::num_asleep() const {
   return n;
 }
 
-void SleepState::list_awake(bool sleeping) {
+void SleepState::list_awake(bool sleeping, const std::vector<char>* owned) {
   const std::size_t n = asleep.size();
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
   if (wake_lists.size() < threads) wake_lists.resize(threads);
-  if (!sleeping && awake.size() == n) return;
+  if (!owned && !sleeping && awake.size() == n) return;
   awake.clear();
-  for (std::size_t c = 0; c < n; ++c)
+  std::size_t mine = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (owned && !(*owned)[c]) continue;
+    ++mine;
     if (!asleep[c]) awake.push_back(static_cast<int>(c));
-  n_asleep = n - awake.size();
+  }
+  n_asleep = mine - awake.size();
 }
 
 }  // namespace uwb::dem

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "contact_law.hpp"
+#include "distribution.hpp"
 #include "uwblast/core/error.hpp"
 #include "uwblast/core/log.hpp"
 #include "uwblast/dem/fill.hpp"
@@ -214,6 +215,7 @@ void System::initialize() {
 int System::first_lost_clump() const {
   const Vec3 lo = params_.bounds_lo, hi = params_.bounds_hi;
   for (std::size_t c = 0; c < num_clumps(); ++c) {
+    if (!owns(static_cast<int>(c))) continue;
     const Vec3 x = cl_.pos[c], v = cl_.vel[c];
     if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z) || x.x < lo.x || x.y < lo.y ||
         x.z < lo.z || x.x > hi.x || x.y > hi.y || x.z > hi.z)
@@ -240,21 +242,22 @@ void System::step() {
   // take the whole step.
   const bool switched = walls_.switches_at(time_ + dt_);
   if (switched) wake_all();
-  sleep_.list_awake(sleeping());  // the clumps this step integrates
+  sleep_.list_awake(sleeping(), owned_mask());  // the clumps this step integrates
   const double m2 = first_half(dt_);
   time_ += dt_;
   walls_.set_active(time_);
+  if (ranks_) refresh_ghosts();
   const double half = 0.5 * params_.skin;
   bool block_moved = false;
   if (blocks_.size() > 0) {
     blocks_.update_boxes(cl_);
-    block_moved = blocks_.max_motion() > half;  // by translation and rotation
+    block_moved = blocks_.max_motion(owned_mask()) > half;  // by translation and rotation
   }
-  if (switched || m2 > half * half || block_moved ||
-      walls_.max_speed * (time_ - walls_.build_time) > half)
-    rebuild();
+  const bool moved = switched || m2 > half * half || block_moved ||
+                     walls_.max_speed * (time_ - walls_.build_time) > half;
+  if (rank_flag(moved || (ranks_ && ranks_->repartition))) rebuild();
   compute_forces();
-  const int bad = second_half(dt_);
+  const int bad = first_bad_clump(second_half(dt_));
   ++steps_;
   if (bad >= 0) fail(bad);
 }

@@ -1,6 +1,9 @@
 #include "uwblast/parallel/comm.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+
+#include "uwblast/core/error.hpp"
 
 namespace uwb::par {
 
@@ -64,6 +67,25 @@ void Comm::sum_in_rank_order(std::vector<double>& partial) const {
 void Comm::sum_owned(std::vector<double>& values) const {
   if (size_ == 1) return;
   MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+std::vector<double> Comm::all_to_all(const std::vector<std::vector<double>>& out) const {
+  if (int(out.size()) != size_) throw Error("Comm::all_to_all: one message per rank");
+  if (size_ == 1) return out[0];
+  std::vector<int> send_count(size_), recv_count(size_), send_at(size_ + 1, 0),
+      recv_at(size_ + 1, 0);
+  for (int q = 0; q < size_; ++q) send_count[q] = int(out[q].size());
+  MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, comm_);
+  for (int q = 0; q < size_; ++q) {
+    send_at[q + 1] = send_at[q] + send_count[q];
+    recv_at[q + 1] = recv_at[q] + recv_count[q];
+  }
+  std::vector<double> send(send_at[size_]), recv(recv_at[size_]);
+  for (int q = 0; q < size_; ++q)
+    std::copy(out[q].begin(), out[q].end(), send.begin() + send_at[q]);
+  MPI_Alltoallv(send.data(), send_count.data(), send_at.data(), MPI_DOUBLE, recv.data(),
+                recv_count.data(), recv_at.data(), MPI_DOUBLE, comm_);
+  return recv;
 }
 
 double Comm::min(double v) const {

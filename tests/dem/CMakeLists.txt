@@ -21,3 +21,7 @@ add_test(NAME cli.run_dem_throw COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
 # (docs/theory.md, "Flat-faced blocks", phase 2). scripts/test.sh leaves the label out.
 add_test(NAME validate.dem.block_gas COMMAND ${UWB} validate --only dem.block_gas)
 set_tests_properties(validate.dem.block_gas PROPERTIES LABELS known_failure)
+# The DEM over MPI ranks against the same system on one, on 1 to 4 ranks.
+add_executable(uwblast_dem_ranks_tests test_dem_ranks.cpp ${PROJECT_SOURCE_DIR}/tests/parallel/mpi_main.cpp)
+target_link_libraries(uwblast_dem_ranks_tests PRIVATE uwblast_dem GTest::gtest)
+add_mpi_tests(dem.ranks uwblast_dem_ranks_tests)

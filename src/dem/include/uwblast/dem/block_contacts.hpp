@@ -76,20 +76,24 @@ struct BlockContacts {
   void update_boxes(const ClumpState& cl);
   /// The largest distance a block's surface can have moved since the last build (translation
   /// + the chord 2 R sin(angle / 2) of its rotation at its bounding radius R).
-  double max_motion() const;
-  /// The lists for the current poses (update_boxes first); springs carried by their keys.
-  void rebuild(const ClumpState& cl, const WallSet& ws, double t, double skin, int num_materials);
+  /// With `owned` (per clump, over MPI ranks): of a rank's own blocks only.
+  double max_motion(const std::vector<char>* owned = nullptr) const;
+  /// The lists for the current poses (update_boxes first); springs carried by their keys. Over
+  /// MPI ranks (masks per clump): the pairs of the `local` blocks with at least one `owned`, and
+  /// the walls of the owned blocks, in the order of the whole list.
+  void rebuild(const ClumpState& cl, const WallSet& ws, double t, double skin, int num_materials,
+               const std::vector<char>* owned = nullptr, const std::vector<char>* local = nullptr);
   /// Checkpoint of the evolving arrays (the per-block constants come from add_clump).
   void save(checkpoint::Writer& w, const std::string& prefix) const;
   void load(const checkpoint::Reader& r, const std::string& prefix, std::size_t num_slots,
             bool prepared);
 
  private:
-  void find_pairs(double skin);
+  void find_pairs(double skin, const std::vector<char>* owned);
   void pair_constants(const ClumpState& cl, int num_materials);
   void index_b_side();
-  void wall_candidates(const WallSet& ws, double t, double skin);
-  std::vector<std::int32_t> count_, new_a_, new_b_;  // scratch
+  void wall_candidates(const WallSet& ws, double t, double skin, const std::vector<char>* owned);
+  std::vector<std::int32_t> count_, new_a_, new_b_, listed_;  // scratch; listed_: local blocks
 };
 
 /// One contact point of a block as the force pass sees it (for checks and output).

@@ -13,8 +13,11 @@ class Recorder {
  public:
   /// Writes DIR/particles/{clumps,spheres}_NNNNN.vtu + DIR/particles/{clumps,spheres}.pvd (for
   /// blocks: blocks_NNNNN.vtu, hexahedra with the clumps' data per cell, instead of spheres) every
-  /// vtk_interval (0: never) and DIR/series/dem_energy.csv every energy_interval (s).
-  Recorder(std::filesystem::path dir, double vtk_interval, double energy_interval);
+  /// vtk_interval (0: never) and DIR/series/dem_energy.csv every energy_interval (s). With
+  /// `writes` false (the ranks of a distributed run but the first) it writes nothing but takes
+  /// part in the collective sums of the energy series.
+  Recorder(std::filesystem::path dir, double vtk_interval, double energy_interval,
+           bool writes = true);
   /// Writes what is due at the system's current time (always at the first call).
   void sample(const System& sys);
   void write_vtk(const System& sys);
@@ -30,6 +33,7 @@ class Recorder {
   template <class Self, class F>
   static void visit_state(Self& r, F&& f);
   std::filesystem::path dir_;
+  bool writes_ = true;
   double vtk_interval_, energy_interval_;
   double next_vtk_ = -1, next_energy_ = -1;
   std::size_t frame_ = 0;

@@ -32,8 +32,9 @@ struct SleepState {
   void wake_clump(int c);
   void wake_all();
   std::size_t num_asleep() const;
-  /// Lists the awake clumps (all of them when nothing sleeps) and sizes the per-thread lists.
-  void list_awake(bool sleeping);
+  /// Lists the awake clumps (all of them when nothing sleeps; with `owned`, of those only: a
+  /// rank's own, over MPI ranks) and sizes the per-thread lists.
+  void list_awake(bool sleeping, const std::vector<char>* owned = nullptr);
 };
 
 }  // namespace uwb::dem

@@ -34,6 +34,7 @@
 #include "uwblast/dem/clump_state.hpp"
 #include "uwblast/dem/contact_list.hpp"
 #include "uwblast/dem/material_table.hpp"
+#include "uwblast/dem/rank_regions.hpp"
 #include "uwblast/dem/sleep_state.hpp"
 #include "uwblast/dem/types.hpp"
 #include "uwblast/dem/wall_set.hpp"
@@ -43,6 +44,7 @@ namespace uwb::dem {
 namespace law {
 struct LawSet;
 }
+struct Distribution;
 
 /// Energy budget (J). dissipated = work in - (kinetic + potential + elastic) change: damping,
 /// sliding and rolling losses (plus the integrator's round-off).
@@ -121,7 +123,7 @@ class System {
   const std::vector<Vec3>& angular_momentum() const { return cl_.ang_mom; }
   /// Sleeping (Params::sleep_speed > 0): 1 for a clump that is asleep (frozen, v = w = 0).
   const std::vector<char>& asleep() const { return sleep_.asleep; }
-  std::size_t num_asleep() const { return sleep_.num_asleep(); }
+  std::size_t num_asleep() const;  // over all ranks
   using SleepStats = dem::SleepStats;
   const SleepStats& sleep_stats() const { return sleep_.stats; }
   void wake_all() { sleep_.wake_all(); }
@@ -148,6 +150,28 @@ class System {
   /// (another clump, sphere, wall or material count) is an error naming the array.
   void save(checkpoint::Writer& w, const std::string& prefix) const;
   void load(const checkpoint::Reader& r, const std::string& prefix);
+
+  // ---- Over MPI ranks (system_ranks.cpp; docs/theory.md, "The DEM over ranks") ----
+  /// Spreads the blocks over the ranks of `comm`, one region each. A rank integrates the blocks
+  /// whose centre lies in its region (it owns them) and holds ghost copies of the other ranks'
+  /// blocks that may touch them, refreshed every step; a block crossing into another region
+  /// moves there, with its springs and sleep state, at the next contact-list rebuild. Contacts
+  /// between two ranks' blocks are computed on both, alike, so a run gives the bits of one rank.
+  /// Every rank builds the same System first (materials, walls, all blocks); call this before
+  /// the first step. Flat-faced blocks only, no bonds, no checkpoint yet.
+  void distribute(par::Comm comm, RankRegions regions);
+  /// New regions (a re-partition by work): the blocks move to their new owners at the next step.
+  void set_regions(RankRegions regions);
+  bool distributed() const { return ranks_ != nullptr; }
+  /// This rank integrates clump c (always true on one rank).
+  bool owns(int c) const;
+  std::size_t num_owned() const;
+  /// Makes every clump's state current on every rank (their owners' values): before output and
+  /// the summaries, which read all clumps. Collective; nothing on one rank.
+  void synchronize();
+  /// Blocks that changed rank so far (this rank's emigrants), and ghosts held now.
+  long long migrations() const;
+  std::size_t num_ghosts() const;
 
  private:
   void initialize();
@@ -177,6 +201,16 @@ class System {
   /// The first clump that is not finite or outside Params::bounds, or -1.
   int first_lost_clump() const;
   [[noreturn]] void fail(int clump) const;
+  // Over ranks (system_ranks.cpp).
+  bool rank_flag(bool mine) const;  // true on every rank when it is on any
+  int first_bad_clump(int mine);    // the lowest bad clump of all ranks, its state from its owner
+  void relist_ranks();              // ownership, migration, ghost lists (at a rebuild)
+  void refresh_ghosts();            // the ghosts' states from their owners (every step)
+  void apply_received_springs();
+  void save_ranks(checkpoint::Writer& w, const std::string& prefix) const;
+  void load_ranks(const checkpoint::Reader& r, const std::string& prefix);
+  const std::vector<char>* owned_mask() const;
+  const std::vector<char>* local_mask() const;
   bool sleeping() const { return params_.sleep_speed > 0; }
   bool load_changed(int clump) const;
   Vec3 body_accel(int c) const;
@@ -202,6 +236,7 @@ class System {
 
   double work_in_ = 0;
   double energy0_ = 0;  // kinetic + potential + elastic at the start
+  std::shared_ptr<Distribution> ranks_;  // null on one rank
 };
 
 }  // namespace uwb::dem

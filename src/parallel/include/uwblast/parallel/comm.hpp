@@ -38,6 +38,9 @@ class Comm {
   long long sum(long long v) const;
   /// Every rank's value, in rank order.
   std::vector<double> gather_all(double v) const;
+  /// Sends out[q] to rank q (out has one entry per rank; this rank's own entry is kept) and
+  /// returns what every rank sent here, concatenated in rank order. Collective.
+  std::vector<double> all_to_all(const std::vector<std::vector<double>>& out) const;
 
  private:
   MPI_Comm comm_;
