@@ -81,6 +81,10 @@ mpi)
   grep -q "kind 'bubble' runs on one MPI rank .* this run has 2 ranks" err.txt ||
     fail "no clear message: $(cat err.txt)"
   [ -e m/summary.json ] && fail "a rank ran the case"
+  # The dem kind runs distributed with flat-faced blocks; sphere clumps say so.
+  mpirun --allow-run-as-root -np 2 "$UWB" -q run "$SRC/cases/dem_throw_short.toml" --out d \
+    >out.txt 2>err.txt && fail "sphere clumps on 2 ranks accepted"
+  grep -q "DEM over ranks: flat-faced blocks only" err.txt || fail "no clear message: $(cat err.txt)"
   # The fluid kind runs distributed, but not on more ranks than its grid has cells to share.
   printf 'kind = "fluid"\n[tank]\nsize = [0.04, 0.02, 0.02]\nwater_level = 0.01\n[grid]\ncell_size = 0.02\n[fluid]\nend_time = 0.001\n' > two_cells.toml
   mpirun --allow-run-as-root -np 3 "$UWB" -q run two_cells.toml --out t >out.txt 2>err.txt \

@@ -72,7 +72,7 @@ Energies System::energies() const {
     ranks_->comm.sum_in_rank_order(v);
     e = {v[0], v[1], v[2], v[3], v[4]};
   }
-  e.dissipated = work_in_ - (e.total() - energy0_);
+  e.dissipated = e.work_in - (e.total() - energy0_);
   return e;
 }
 

@@ -1,6 +1,7 @@
 // kind = "dem": a DEM-only run. Materials, clump templates, walls, fills and body forces from the
 // case file; writes the particle VTK series, the energy CSV and the run's speed.
 #include <fmt/format.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -14,6 +15,7 @@
 #include "uwblast/core/run_control.hpp"
 #include "uwblast/dem/case_section.hpp"
 #include "uwblast/dem/fill.hpp"
+#include "uwblast/dem/rank_regions.hpp"
 #include "uwblast/dem/recorder.hpp"
 #include "uwblast/scenario/kind.hpp"
 #include "uwblast/scenario/restart.hpp"
@@ -199,13 +201,24 @@ void add_cost(nlohmann::json& j, const dem::System& s, long long ran, double loo
   j["clump_steps_per_s"] = static_cast<double>(s.num_clumps()) * steps / loop_s;
 }
 
+/// Over MPI ranks: the blocks split by a recursive coordinate bisection of their bounding box,
+/// weighted by their count (bins of a block's size).
+void distribute(dem::System& s, const RunContext& ctx) {
+  if (ctx.comm.size() == 1) return;
+  const auto d = s.equivalent_diameter();
+  s.distribute(ctx.comm, dem::partition_blocks(ctx.comm, s.position(),
+                                               *std::max_element(d.begin(), d.end())));
+}
+
 nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   const auto& d = c.sub("dem");
   dem::System s = build(d);
   const double dt = s.dt();
   const long long n_steps = std::llround(d.real("end_time") / dt);
-  dem::Recorder rec(ctx.out_dir, d.real("output.vtk_interval"), d.real("output.energy_interval"));
+  dem::Recorder rec(ctx.out_dir, d.real("output.vtk_interval"), d.real("output.energy_interval"),
+                    ctx.comm.root());
   const std::vector<Vec3> x0 = s.position();
+  distribute(s, ctx);
   s.prepare();
   const DemSanity sanity(s, "dem.dt");  // from the start state, also when resumed
   Checkpointer ckpt(c.sub("run"), ctx);
@@ -234,7 +247,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   };
   try {
     while (done < n_steps) {
-      const bool stop = run_control::at_step_boundary(s.time());
+      const bool stop = ckpt.stop_here(s.time());
       ckpt.at_step_boundary(s.time(), stop, "dem", save);
       if (stop) break;
       const long long n = std::min(chunk, n_steps - done);
@@ -244,6 +257,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
       loop_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       loop_cpu_s += cpu_now() - c0;
       done += n;
+      s.synchronize();  // every block's state on the writing rank (nothing on one rank)
       rec.sample(s);
       sanity.check(s);
       prog.update(s.time(), done);
@@ -255,17 +269,23 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   prog.finish(s.time(), done);
   rec.write_vtk(s);
   rec.flush();
-  analysis::plot_series({ctx.out_dir / "series" / "dem_energy.csv",
-                         "t_s",
-                         {"kinetic_J", "kinetic_rotational_J", "elastic_J", "dissipated_J"},
-                         1e3,
-                         1.0,
-                         "time (ms)",
-                         "energy (J)",
-                         "DEM energy budget",
-                         ctx.out_dir / "dem_energy.png"});
+  if (ctx.comm.root())  // the writing rank's figure
+    analysis::plot_series({ctx.out_dir / "series" / "dem_energy.csv",
+                           "t_s",
+                           {"kinetic_J", "kinetic_rotational_J", "elastic_J", "dissipated_J"},
+                           1e3,
+                           1.0,
+                           "time (ms)",
+                           "energy (J)",
+                           "DEM energy budget",
+                           ctx.out_dir / "dem_energy.png"});
   nlohmann::json j = summary(s, x0, done);
   add_cost(j, s, done - done0, loop_s, loop_cpu_s);  // the steps of this process (a resume's part)
+  if (s.distributed()) {
+    j["mpi_dem_migrations"] = ctx.comm.sum(s.migrations());
+    j["mpi_dem_ghosts_rank0"] = s.num_ghosts();
+    j["mpi_dem_blocks_rank0"] = s.num_owned();
+  }
   j["threads"] = ctx.threads;
   j["vtk_frames"] = rec.vtk_frames();
   return j;
@@ -274,8 +294,10 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
 }  // namespace
 
 Kind dem_kind() {
-  return {"dem", "DEM only: rigid multi-sphere clumps, walls, fills", dem_case_schema, run,
-          check_dem_case};
+  Kind k{"dem", "DEM only: rigid multi-sphere clumps, walls, fills", dem_case_schema, run,
+         check_dem_case};
+  k.distributed = true;  // flat-faced blocks; sphere clumps refuse more than one rank
+  return k;
 }
 
 }  // namespace uwb::scenario

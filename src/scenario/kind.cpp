@@ -145,7 +145,8 @@ nlohmann::json run_case(const LoadedCase& c, const RunContext& run_ctx) {
   if (ranks > 1 && !c.kind->distributed)
     throw Error(fmt::format(
         "kind '{}' runs on one MPI rank (with --threads for the cores), but this run has {} "
-        "ranks; kind 'fluid' runs distributed. Run it without mpirun.",
+        "ranks; kinds fluid, coupled, blast and dem (flat-faced blocks) run distributed. Run "
+        "it without mpirun.",
         c.kind->name, ranks));
   if (ctx.resume_from.empty() && ctx.comm.root()) {
     output::prepare_run_folder(ctx.out_dir, ctx.force);
