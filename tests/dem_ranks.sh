@@ -23,9 +23,9 @@ python3 - "$out/np$n/summary.json" "$n" "$min_migrations" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
 n, least = int(sys.argv[2]), int(sys.argv[3])
-ok = j["mpi_ranks"] == n and j["mpi_dem_migrations"] >= least and j["mpi_dem_ghosts_rank0"] > 0
-print(f"{n} ranks: {j['mpi_dem_migrations']} migrations, rank 0 owns {j['mpi_dem_blocks_rank0']} "
-      f"blocks and holds {j['mpi_dem_ghosts_rank0']} ghosts")
+ok = j["mpi_ranks"] == n and j["mpi_dem_migrations"] >= least and j["mpi_dem_ghosts_max"] > 0
+print(f"{n} ranks: {j['mpi_dem_migrations']} migrations, {j['mpi_dem_blocks_min']} to "
+      f"{j['mpi_dem_blocks_max']} blocks a rank, at most {j['mpi_dem_ghosts_max']} ghosts")
 sys.exit(0 if ok else 1)
 PY
 echo "the $frames block frames are byte-identical to one rank's"

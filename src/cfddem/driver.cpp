@@ -32,7 +32,7 @@ CoupledDriver::CoupledDriver(dem::System& dem, fluid::Solver& fluid, CoupledOpti
       held_(opt_.hold) {
   opt_.coupling = coupler_.options();
   ranks_ = fluid.comm().size();
-  if (ranks_ > 1) set_part();
+  if (ranks_ > 1) set_part(), split_dem();
   if (opt_.dem_steps_per_fluid_step < 1)
     throw Error("coupled: DEM steps per fluid step must be >= 1");
   if (fluid.params().eps_min > opt_.coupling.kernel.eps_min)
@@ -136,6 +136,7 @@ double CoupledDriver::step(double dt_cap) {
 
   t0 = Clock::now();
   catch_up_dem();
+  dem_->synchronize();  // a split DEM: every block's state on every rank, for the next exchange
   timings_.dem_s += since(t0);
   first_ = false;
   if (callback_) callback_(*this);

@@ -1,10 +1,13 @@
-// The coupled driver over MPI ranks: the fluid is distributed, the DEM runs whole on every rank,
+// The coupled driver over MPI ranks: the fluid is distributed, the DEM's blocks are split with the
+// fluid's boxes (a block belongs to the rank of its centre's cell, for the DEM as for the coupler),
 // and the coupler works on the rank's part of the grid. Every block's forces come from the rank
-// that owns it (its centre's cell), so every rank's DEM gets the same forces, bit for bit.
+// that owns it, so every rank's DEM gets the same forces, bit for bit.
 #include "uwblast/cfddem/driver.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include "uwblast/core/log.hpp"
 
 namespace uwb::cfddem {
 
@@ -13,6 +16,15 @@ int coupling_ghost_layers(const CoupledOptions& o, const std::vector<double>& di
   const double d = diameters.empty() ? 0.0 : *std::max_element(diameters.begin(), diameters.end());
   const double h = std::max(0.5 * o.coupling.kernel.width * d, o.coupling.kernel.min_cells * cell);
   return std::max(int(fluid::Solver::kGhost), int(std::ceil(2 * h / cell)) + 2);
+}
+
+void CoupledDriver::split_dem() {
+  if (dem_->distributed()) return;
+  if (!dem_->can_distribute()) {
+    log::info("coupled: the DEM runs whole on every rank (sphere clumps or bonds: not split)");
+    return;
+  }
+  dem_->distribute(fluid_->comm(), dem::regions_of(fluid_->global_grid(), fluid_->decomposition()));
 }
 
 void CoupledDriver::set_part() {

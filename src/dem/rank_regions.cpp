@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "uwblast/core/error.hpp"
+#include "uwblast/dem/system.hpp"
 
 namespace uwb::dem {
 
@@ -68,6 +69,12 @@ RankRegions partition_blocks(const par::Comm& comm, const std::vector<Vec3>& cen
       work[bins.index(bins.locate(0, x.x), bins.locate(1, x.y), bins.locate(2, x.z))] += 1;
   }
   return regions_of(bins, par::partition(comm, start, work, {1, 0}));
+}
+
+void split_by_blocks(System& s, const par::Comm& comm) {
+  if (comm.size() == 1) return;
+  const auto d = s.equivalent_diameter();
+  s.distribute(comm, partition_blocks(comm, s.position(), *std::max_element(d.begin(), d.end())));
 }
 
 }  // namespace uwb::dem

@@ -203,7 +203,7 @@ void System::initialize() {
   rebuild();
   const double dt_save = dt_;
   dt_ = 0;  // forces at the start without adding a step of tangential displacement
-  sleep_.list_awake(sleeping());
+  sleep_.list_awake(sleeping(), owned_mask());
   compute_forces();
   dt_ = dt_save;
   update_omega(cl_, templates_);

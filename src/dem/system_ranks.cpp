@@ -102,7 +102,7 @@ void System::distribute(par::Comm comm, RankRegions regions) {
         "DEM over ranks: flat-faced blocks only (blocks.shape = \"box\"); sphere clumps run on "
         "one rank");
   if (bonds_.size() > 0) throw Error("DEM over ranks: bonds (a plaster skin) run on one rank");
-  if (initialized_) throw Error("DEM over ranks: distribute() before the first step");
+  if (ranks_) throw Error("DEM over ranks: the system is distributed already");
   ranks_ = std::make_shared<Distribution>(comm, std::move(regions));
   double bmax = 0;
   for (double b : blocks_.bound) bmax = std::max(bmax, b);
@@ -110,7 +110,16 @@ void System::distribute(par::Comm comm, RankRegions regions) {
   // lie within skin / 2 of where they were at the build (the owner's is in its region).
   ranks_->ghost_range = 2 * bmax + 1.5 * params_.skin;
   ranks_->send.resize(comm.size());
-  dirty_ = true;
+  if (!initialized_ || dirty_) return;  // the first step's rebuild splits it
+  // A running system (every rank holds the same state): its lists for this rank's blocks now,
+  // against the same motion reference, so that the rebuilds keep one rank's schedule.
+  const auto x_build = blocks_.x_build;
+  const auto q_build = blocks_.q_build;
+  relist_ranks();
+  blocks_.rebuild(cl_, walls_, time_, params_.skin, static_cast<int>(materials_.size()),
+                  owned_mask(), local_mask());
+  blocks_.x_build = x_build, blocks_.q_build = q_build;
+  sleep_.list_awake(sleeping(), owned_mask());
 }
 
 void System::set_regions(RankRegions regions) {
@@ -147,6 +156,14 @@ long long System::migrations() const {
 }
 std::size_t System::num_ghosts() const {
   return ranks_ ? ranks_->ghosts : 0;
+}
+
+System::RankShare System::rank_share() const {
+  if (!ranks_) return {};
+  const par::Comm& c = ranks_->comm;
+  const double own = double(num_owned());
+  return {static_cast<long long>(c.min(own)), static_cast<long long>(c.max(own)),
+          static_cast<long long>(c.max(double(ranks_->ghosts))), c.sum(ranks_->migrations)};
 }
 
 bool System::rank_flag(bool mine) const {
@@ -309,7 +326,8 @@ void System::load_ranks(const checkpoint::Reader& r, const std::string& p) {
   d.regions = unflat(g);
   r.get(p + "pending", g);
   d.pending = unflat(g);
-  d.owned.resize(num_clumps()), d.local.resize(num_clumps());
+  const std::size_t n = d.assigned ? num_clumps() : 0;  // before its first step: no owners yet
+  d.owned.resize(n), d.local.resize(n);
   checkpoint::get_sized(r, p + "owned", d.owned);
   checkpoint::get_sized(r, p + "local", d.local);
   std::vector<std::int32_t> send;

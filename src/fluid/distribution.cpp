@@ -12,11 +12,21 @@ namespace uwb::fluid {
 
 Solver::~Solver() = default;
 
-par::Decomposition Solver::decompose(const par::Comm& comm, const Grid& global) {
+par::Decomposition Solver::decompose(const par::Comm& comm, const Grid& global,
+                                     const FluidParams& params) {
   const auto box = par::IndexBox::of_size(global.nx(), global.ny(), global.nz());
   if (comm.size() == 1) return par::Decomposition(box, {box});
-  // Every fluid cell costs about the same: cut by cell count (the pile's work is the DEM's).
-  return par::partition(comm, par::Decomposition::on_root(box, comm.size()), {});
+  // Every fluid cell costs about the same; the cells of the DEM's blocks weigh their work more.
+  std::vector<double> work;
+  if (comm.root() && !params.partition_work.empty()) {
+    work.assign(global.cells(), 1.0);
+    for (int k = 0; k < global.nz(); ++k)
+      for (int j = 0; j < global.ny(); ++j)
+        for (int i = 0; i < global.nx(); ++i)
+          for (const auto& w : params.partition_work)
+            if (w.box.contains(global.center(i, j, k))) work[global.index(i, j, k)] += w.weight;
+  }
+  return par::partition(comm, par::Decomposition::on_root(box, comm.size()), work);
 }
 
 Grid Solver::local_grid(const Grid& global, const par::IndexBox& stored) {

@@ -13,7 +13,7 @@ Solver::Solver(Grid grid, FluidParams params, par::Comm comm, int ghost_layers)
     : comm_(comm),
       ghost_(std::max(ghost_layers, int(kGhost))),
       global_(std::move(grid)),
-      decomp_(decompose(comm_, global_)),
+      decomp_(decompose(comm_, global_, params)),
       stored_(owned_box().grown(ghost_, decomp_.global())),
       grid_(comm_.size() == 1 ? global_ : local_grid(global_, stored_)),
       par_(std::move(params)),

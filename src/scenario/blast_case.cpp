@@ -23,6 +23,7 @@
 #include "uwblast/scenario/blast/output.hpp"
 #include "uwblast/scenario/blast/setup.hpp"
 #include "uwblast/scenario/kind.hpp"
+#include "uwblast/scenario/rank_summary.hpp"
 #include "uwblast/scenario/restart.hpp"
 #include "uwblast/scenario/sanity.hpp"
 
@@ -65,7 +66,8 @@ std::unique_ptr<dem::System> shot_system(const BlastSetup& b, const dem::Params&
 std::optional<std::pair<std::vector<Vec3>, std::vector<Quat>>> settle_stack(const BlastSetup& b,
                                                                             const dem::Params& par,
                                                                             double rho_w,
-                                                                            Checkpointer& ckpt) {
+                                                                            Checkpointer& ckpt,
+                                                                            const par::Comm& comm) {
   std::vector<Vec3> x;
   std::vector<Quat> q;
   if (ckpt.resumed_phase() == "shot") {
@@ -78,6 +80,7 @@ std::optional<std::pair<std::vector<Vec3>, std::vector<Quat>>> settle_stack(cons
   dem::System settle(settle_par);
   build_dem(settle, b, 1e300);
   set_buoyancy(settle, rho_w, par.gravity, b.geom.water_level);
+  if (settle.can_distribute()) dem::split_by_blocks(settle, comm);
   if (ckpt.resumed_phase() == "settle") settle.load(*ckpt.resume(), "settle/dem/");
   Progress prog("settle", b.settle_time);
   const long long n = std::llround(b.settle_time / settle.dt());
@@ -89,6 +92,7 @@ std::optional<std::pair<std::vector<Vec3>, std::vector<Quat>>> settle_stack(cons
     settle.advance(std::min(n - settle.steps(), 1000LL));
     prog.update(settle.time(), settle.steps());
   }
+  settle.synchronize();  // split over the ranks: every block's state on each
   return std::make_pair(settle.position(), settle.orientation());
 }
 
@@ -147,6 +151,14 @@ ShotPlan plan_shot(const config::Table& c, const BlastSetup& b) {
   p.late_interval = int(c.integer("coupling.late_dem_steps_per_fluid_step"));
   p.dt_late = c.real("dem.dt_late") > 0 ? c.real("dem.dt_late") : par.dt;
   p.fluid.dt_max = std::max(p.dt_early, p.late_interval * std::max(par.dt, p.dt_late));
+  // Over MPI ranks the fluid's boxes carry the DEM (co-located): a cell of the stack weighs its
+  // blocks' DEM steps of the early shot, a block-step costing about 3.2 cell-steps (1.35 us and
+  // 0.42 us, docs/performance.md).
+  const double steps =
+      par.dt > 0 ? std::min(double(p.coupled.dem_steps_per_fluid_step), p.dt_early / par.dt)
+                 : double(p.coupled.dem_steps_per_fluid_step);
+  const double blocks_per_cell = std::pow(b.grid.fine_cell / b.geom.block_size, 3);
+  p.fluid.partition_work.push_back({b.geom.cavity_box(), 3.2 * steps * blocks_per_cell});
   const auto& run = c.sub("run");
   p.end_time = run.real("end_time");
   p.rest_hold = run.real("rest_hold");
@@ -296,7 +308,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   const auto measured = measurements(c, ctx);
   ShotPlan p = plan_shot(c, b);
   Checkpointer ckpt(c.sub("run"), ctx);
-  const auto settled = settle_stack(b, p.dem, p.fluid.rho_water, ckpt);
+  const auto settled = settle_stack(b, p.dem, p.fluid.rho_water, ckpt, ctx.comm);
   if (!settled) return {{"stopped_in", "settle"}};
   std::vector<PlasterFace> skin;
   auto dem = shot_system(b, p.dem, settled->first, settled->second, skin);
@@ -334,6 +346,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   s["cells"] = grid.cells();
   s["end_time_s"] = fluid.time();
   add_cost(s, drv, *dem);
+  add_rank_share(s, *dem);
   return s;
 }
 

@@ -18,6 +18,7 @@
 #include "uwblast/dem/rank_regions.hpp"
 #include "uwblast/dem/recorder.hpp"
 #include "uwblast/scenario/kind.hpp"
+#include "uwblast/scenario/rank_summary.hpp"
 #include "uwblast/scenario/restart.hpp"
 #include "uwblast/scenario/sanity.hpp"
 
@@ -201,15 +202,6 @@ void add_cost(nlohmann::json& j, const dem::System& s, long long ran, double loo
   j["clump_steps_per_s"] = static_cast<double>(s.num_clumps()) * steps / loop_s;
 }
 
-/// Over MPI ranks: the blocks split by a recursive coordinate bisection of their bounding box,
-/// weighted by their count (bins of a block's size).
-void distribute(dem::System& s, const RunContext& ctx) {
-  if (ctx.comm.size() == 1) return;
-  const auto d = s.equivalent_diameter();
-  s.distribute(ctx.comm, dem::partition_blocks(ctx.comm, s.position(),
-                                               *std::max_element(d.begin(), d.end())));
-}
-
 nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   const auto& d = c.sub("dem");
   dem::System s = build(d);
@@ -218,7 +210,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   dem::Recorder rec(ctx.out_dir, d.real("output.vtk_interval"), d.real("output.energy_interval"),
                     ctx.comm.root());
   const std::vector<Vec3> x0 = s.position();
-  distribute(s, ctx);
+  dem::split_by_blocks(s, ctx.comm);  // block-weighted RCB over the ranks
   s.prepare();
   const DemSanity sanity(s, "dem.dt");  // from the start state, also when resumed
   Checkpointer ckpt(c.sub("run"), ctx);
@@ -281,11 +273,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
                            ctx.out_dir / "dem_energy.png"});
   nlohmann::json j = summary(s, x0, done);
   add_cost(j, s, done - done0, loop_s, loop_cpu_s);  // the steps of this process (a resume's part)
-  if (s.distributed()) {
-    j["mpi_dem_migrations"] = ctx.comm.sum(s.migrations());
-    j["mpi_dem_ghosts_rank0"] = s.num_ghosts();
-    j["mpi_dem_blocks_rank0"] = s.num_owned();
-  }
+  add_rank_share(j, s);
   j["threads"] = ctx.threads;
   j["vtk_frames"] = rec.vtk_frames();
   return j;

@@ -70,8 +70,9 @@ class CoupledDriver {
   long long dem_steps() const { return dem_->steps(); }
   const coupling::Coupler& coupler() const { return coupler_; }
   /// The latest exchange's forces on every block and its momentum balance. On several ranks (a
-  /// distributed fluid; the DEM runs whole on each) the coupler works on the rank's part of the
-  /// grid, and these are gathered from each block's and cell's owner: the same on every rank.
+  /// distributed fluid; the DEM split with it, its blocks' states on every rank after each
+  /// interval) the coupler works on the rank's part of the grid, and these are gathered from
+  /// each block's and cell's owner: the same on every rank.
   const coupling::BlockForces& forces() const { return ranks_ > 1 ? forces_ : coupler_.forces(); }
   const coupling::ExchangeTotals& totals() const {
     return ranks_ > 1 ? totals_ : coupler_.totals();
@@ -102,6 +103,9 @@ class CoupledDriver {
   /// On several ranks: every block's forces and the totals from their owners (driver_ranks.cpp).
   void gather_forces();
   void set_part();
+  /// A DEM of flat-faced blocks split over the ranks with the fluid's boxes (the coupling's
+  /// blocks then stay on their rank's part); others run whole on every rank.
+  void split_dem();
 
   dem::System* dem_;
   fluid::Solver* fluid_;

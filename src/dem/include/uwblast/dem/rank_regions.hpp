@@ -31,4 +31,9 @@ RankRegions regions_of(const Grid& g, const par::Decomposition& d);
 /// bounding box, each bin weighted by its blocks. Collective.
 RankRegions partition_blocks(const par::Comm& comm, const std::vector<Vec3>& centres, double bin);
 
+class System;
+/// On more than one rank: s distributed by partition_blocks of its blocks (bins of the largest
+/// block's equivalent diameter). Collective.
+void split_by_blocks(System& s, const par::Comm& comm);
+
 }  // namespace uwb::dem

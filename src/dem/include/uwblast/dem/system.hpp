@@ -157,12 +157,17 @@ class System {
   /// blocks that may touch them, refreshed every step; a block crossing into another region
   /// moves there, with its springs and sleep state, at the next contact-list rebuild. Contacts
   /// between two ranks' blocks are computed on both, alike, so a run gives the bits of one rank.
-  /// Every rank builds the same System first (materials, walls, all blocks); call this before
-  /// the first step. Flat-faced blocks only, no bonds, no checkpoint yet.
+  /// Every rank builds the same System first (materials, walls, all blocks) and runs it alike
+  /// up to here (before the first step, or any step: a settled stack). Flat-faced blocks only,
+  /// no bonds.
   void distribute(par::Comm comm, RankRegions regions);
   /// New regions (a re-partition by work): the blocks move to their new owners at the next step.
   void set_regions(RankRegions regions);
   bool distributed() const { return ranks_ != nullptr; }
+  /// What distribute() takes: flat-faced blocks only, no bonds.
+  bool can_distribute() const {
+    return num_clumps() > 0 && blocks_.size() == num_clumps() && bonds_.size() == 0;
+  }
   /// This rank integrates clump c (always true on one rank).
   bool owns(int c) const;
   std::size_t num_owned() const;
@@ -172,6 +177,11 @@ class System {
   /// Blocks that changed rank so far (this rank's emigrants), and ghosts held now.
   long long migrations() const;
   std::size_t num_ghosts() const;
+  /// How the blocks are shared now, over all ranks (collective; zeros on one rank).
+  struct RankShare {
+    long long owned_min = 0, owned_max = 0, ghosts_max = 0, migrations = 0;
+  };
+  RankShare rank_share() const;
 
  private:
   void initialize();

@@ -82,6 +82,13 @@ struct FluidParams {
   std::vector<Box> water_boxes;  // further water at t = 0 (e.g. a dam-break column)
   std::vector<Box> obstacles;    // solid: cells whose centre lies inside
   std::vector<GasRegion> gas_regions;
+  /// Over MPI ranks: boxes whose cells (by centre) weigh `weight` water cells more in the
+  /// partition (the DEM's blocks there, split with the fluid's boxes). Not physics.
+  struct WorkBox {
+    Box box;
+    double weight = 0;
+  };
+  std::vector<WorkBox> partition_work;
   ChargeBurn charge_burn;        // burn of the charge gas (none by default)
   bool hydrostatic_init = true;  // start from hydrostatic pressure (else uniform outlet pressure)
   double cfl = 0.4;              // convective Courant number (split VOF needs < 0.5)

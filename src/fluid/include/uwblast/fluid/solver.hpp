@@ -153,7 +153,8 @@ class Solver {
 
  private:
   // The distribution (distribution.cpp).
-  static par::Decomposition decompose(const par::Comm& comm, const Grid& global);
+  static par::Decomposition decompose(const par::Comm& comm, const Grid& global,
+                                      const FluidParams& params);
   static Grid local_grid(const Grid& global, const par::IndexBox& stored);
   void make_halos();
   void exchange_cells(std::vector<double>& a) const;
