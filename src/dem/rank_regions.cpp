@@ -71,10 +71,21 @@ RankRegions partition_blocks(const par::Comm& comm, const std::vector<Vec3>& cen
   return regions_of(bins, par::partition(comm, start, work, {1, 0}));
 }
 
-void split_by_blocks(System& s, const par::Comm& comm) {
-  if (comm.size() == 1) return;
+RankRegions block_partition(const System& s, const par::Comm& comm) {
   const auto d = s.equivalent_diameter();
-  s.distribute(comm, partition_blocks(comm, s.position(), *std::max_element(d.begin(), d.end())));
+  return partition_blocks(comm, s.position(), *std::max_element(d.begin(), d.end()));
+}
+
+void split_by_blocks(System& s, const par::Comm& comm) {
+  if (comm.size() > 1) s.distribute(comm, block_partition(s, comm));
+}
+
+bool rebalance_blocks(System& s, const par::Comm& comm, double above) {
+  if (!s.distributed() || !(above > 0)) return false;
+  const double mean = double(s.num_clumps()) / comm.size();
+  if (double(s.rank_share().owned_max) <= above * mean) return false;
+  s.set_regions(block_partition(s, comm));
+  return true;
 }
 
 }  // namespace uwb::dem

@@ -232,6 +232,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   const long long chunk =
       std::max<long long>(1, std::llround(d.real("output.energy_interval") / dt));
   double loop_s = 0, loop_cpu_s = 0;
+  long long rebalances = 0;
   auto cpu_now = [] {
     timespec ts{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
@@ -251,6 +252,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
       done += n;
       s.synchronize();  // every block's state on the writing rank (nothing on one rank)
       rec.sample(s);
+      rebalances += dem::rebalance_blocks(s, ctx.comm, d.real("rebalance_above"));
       sanity.check(s);
       prog.update(s.time(), done);
     }
@@ -274,6 +276,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   nlohmann::json j = summary(s, x0, done);
   add_cost(j, s, done - done0, loop_s, loop_cpu_s);  // the steps of this process (a resume's part)
   add_rank_share(j, s);
+  if (s.distributed()) j["mpi_dem_rebalances"] = rebalances;
   j["threads"] = ctx.threads;
   j["vtk_frames"] = rec.vtk_frames();
   return j;

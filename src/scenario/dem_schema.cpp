@@ -159,6 +159,13 @@ void dem_case_schema(config::Section& root) {
   fill_keys(d);
   wall_keys(d);
   body_acceleration_keys(d);
+  d.real("rebalance_above", "-")
+      .def(1.25)
+      .ge(0)
+      .doc(
+          "Over MPI ranks: when the busiest rank owns more than this times the mean number of "
+          "blocks (checked at every energy sample), the blocks are shared out again by a "
+          "block-weighted bisection of where they are then; 0: never.");
   auto& o = d.sub("output", "DEM output.");
   o.real("vtk_interval", "s").def(1e-3).ge(0).doc("Spacing of particle VTK frames (0 = none).");
   o.real("energy_interval", "s").def(1e-4).gt(0).doc("Spacing of rows in series/dem_energy.csv.");

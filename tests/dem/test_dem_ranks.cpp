@@ -169,3 +169,23 @@ TEST(DemRanks, ResumesFromItsRanksCheckpointsBitForBit) {
   EXPECT_EQ(resumed.migrations(), ran.migrations());
   std::filesystem::remove(file);
 }
+
+TEST(DemRanks, ARebalanceSharesOutTheBlocksOfABusyRank) {
+  // Every block starts on the last rank (the others' regions lie beyond the box); a rebalance
+  // shares them out by their positions, and the run goes on with one rank's bits.
+  const par::Comm world = par::Comm::world();
+  System one = heap(), ranks = heap();
+  ranks.distribute(world, slabs(world.size(), 0, -1, -0.5));
+  one.advance(500), ranks.advance(500);
+  EXPECT_EQ(ranks.rank_share().owned_max, 300);
+  ranks.synchronize();
+  EXPECT_EQ(rebalance_blocks(ranks, world, 1.25), world.size() > 1);
+  EXPECT_FALSE(rebalance_blocks(ranks, world, 1e9));  // never above a billion times the mean
+  one.advance(1000), ranks.advance(1000);
+  if (world.size() > 1) {
+    const auto share = ranks.rank_share();
+    EXPECT_LE(double(share.owned_max), 1.25 * 300.0 / world.size());
+    EXPECT_GE(share.migrations, 300 - share.owned_max);
+  }
+  expect_same_bits(ranks, one);
+}

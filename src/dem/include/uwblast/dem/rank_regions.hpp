@@ -32,8 +32,14 @@ RankRegions regions_of(const Grid& g, const par::Decomposition& d);
 RankRegions partition_blocks(const par::Comm& comm, const std::vector<Vec3>& centres, double bin);
 
 class System;
-/// On more than one rank: s distributed by partition_blocks of its blocks (bins of the largest
-/// block's equivalent diameter). Collective.
+/// partition_blocks of s's blocks where they are now (bins of the largest block's equivalent
+/// diameter); every rank must hold every block's position (System::synchronize). Collective.
+RankRegions block_partition(const System& s, const par::Comm& comm);
+/// On more than one rank: s distributed by block_partition. Collective.
 void split_by_blocks(System& s, const par::Comm& comm);
+/// A distributed s whose busiest rank owns more than `above` x the mean of the blocks gets new
+/// regions (block_partition, taken at its next step); returns whether it did. Call it where
+/// every rank holds every block's position (after System::synchronize). Collective.
+bool rebalance_blocks(System& s, const par::Comm& comm, double above);
 
 }  // namespace uwb::dem
