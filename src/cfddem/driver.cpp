@@ -146,8 +146,7 @@ double CoupledDriver::step(double dt_cap) {
 void CoupledDriver::advance_to(double t, Progress* progress) {
   const double dt_dem = dem_->dt();
   auto stop = [&] {  // every rank stops at the same step (a signal reaches each at its own)
-    const bool s = run_control::at_step_boundary(fluid_->time());
-    return ranks_ > 1 ? fluid_->comm().max(s ? 1.0 : 0.0) > 0 : s;
+    return fluid_->comm().any(run_control::at_step_boundary(fluid_->time()));
   };
   while (fluid_->time() < t - 0.5 * dt_dem && !stop()) {
     step(t - fluid_->time());

@@ -167,7 +167,7 @@ System::RankShare System::rank_share() const {
 }
 
 bool System::rank_flag(bool mine) const {
-  return ranks_ ? ranks_->comm.max(mine ? 1.0 : 0.0) > 0 : mine;
+  return ranks_ ? ranks_->comm.any(mine) : mine;
 }
 
 int System::first_bad_clump(int mine) {

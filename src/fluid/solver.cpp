@@ -40,7 +40,9 @@ double Solver::step(double dt_cap) {
   // and the interface is advected with that divergence (water volume exact).
   if (halos_) {  // the coupling wrote its inputs on the owned cells at least
     exchange_cells(f_.eps), exchange_cells(f_.deps_dt), exchange_cells(f_.K);
-    halos_->cells.exchange(f_.S);
+    const auto t0 = std::chrono::steady_clock::now();
+    halos_->cells.exchange(f_.S);  // a Vec3 a cell
+    halo_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   f_.eps_old = f_.eps;
   parallel_for_range(grid_.cells(), [&](std::size_t c) {

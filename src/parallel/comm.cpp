@@ -88,6 +88,8 @@ std::vector<double> Comm::all_to_all(const std::vector<std::vector<double>>& out
   return recv;
 }
 
+bool Comm::any(bool flag) const { return size_ > 1 ? max(flag ? 1.0 : 0.0) > 0 : flag; }
+
 double Comm::min(double v) const {
   double r = v;
   MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MIN, comm_);

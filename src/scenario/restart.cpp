@@ -58,7 +58,7 @@ std::string Checkpointer::resumed_phase() const {
 
 bool Checkpointer::stop_here(double t) const {
   const bool stop = run_control::at_step_boundary(t);
-  return ctx_.comm.size() > 1 ? ctx_.comm.max(stop ? 1.0 : 0.0) > 0 : stop;
+  return ctx_.comm.any(stop);
 }
 
 void Checkpointer::at_step_boundary(double t, bool stopping, const std::string& phase,

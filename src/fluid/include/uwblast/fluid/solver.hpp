@@ -84,14 +84,6 @@ class Solver {
   /// e.g. the coupling's solid volume). Collective; nothing on one rank. The coupling inputs
   /// (eps, deps_dt, S, K) need only their owned cells written: step() fills their ghosts.
   void exchange(std::vector<double>& cell_values) const { exchange_cells(cell_values); }
-  /// This rank's own cells of an array over grid() (x fastest): the values a rank writes out.
-  template <class T>
-  std::vector<T> owned_values(const std::vector<T>& a) const {
-    std::vector<T> r;
-    r.reserve(owned_box().cells());
-    for_owned([&](int, int, int, std::size_t c) { r.push_back(a[c]); });
-    return r;
-  }
 
   // ---- cell-centred read access (index Grid::index(i, j, k)) ----
   std::vector<Vec3> velocity() const;  // interstitial velocity, face averages, m/s

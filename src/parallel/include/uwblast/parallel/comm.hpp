@@ -33,6 +33,8 @@ class Comm {
   /// Each entry summed over the ranks, in place, where at most one rank's entry is not zero (a
   /// value its owner computed, the others' zero): exact, in any order.
   void sum_owned(std::vector<double>& values) const;
+  /// Whether any rank's flag is set (every rank gets the same answer: a decision all take).
+  bool any(bool flag) const;
   double min(double v) const;
   double max(double v) const;
   long long sum(long long v) const;
