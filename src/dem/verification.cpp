@@ -21,7 +21,7 @@ System bench_system(Params p, Interaction in) {
 
 namespace {
 
-constexpr double kRadius = 2.5e-3, kDensity = 2100;
+constexpr double kRadius = 2.5e-3, kBallDensity = 2100;
 
 struct Impact {
   double duration = 0, peak_overlap = 0, rebound = 0;
@@ -33,7 +33,7 @@ Impact impact(bool wall, double v, double e, double dt) {
   p.gravity = {};
   p.dt = dt;
   System s = bench_system(p, {e, 0.0, 0.0});
-  const int t = s.add_template(Template::sphere("ball", kRadius, kDensity));
+  const int t = s.add_template(Template::sphere("ball", kRadius, kBallDensity));
   const double gap = 1e-6;
   int a = -1, b;
   if (wall) {
@@ -67,7 +67,7 @@ Impact impact(bool wall, double v, double e, double dt) {
 
 /// Hertz theory of a head-on elastic impact: peak overlap and duration.
 void hertz_theory(bool wall, double v, double& peak, double& duration) {
-  const double m = kDensity * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3);
+  const double m = kBallDensity * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3);
   const double mstar = wall ? m : m / 2, rstar = wall ? kRadius : kRadius / 2;
   const double estar = 1 / (2 * (1 - 0.25 * 0.25) / 2.12e10);
   peak = std::pow(15 * mstar * v * v / (16 * estar * std::sqrt(rstar)), 0.4);
