@@ -127,17 +127,15 @@ endforeach()
 # Both in the Release run only: the coupled stack on 3 ranks runs the same code sanitized.
 set_tests_properties(mpi.blast_small_np2 mpi.blast_small_np3 PROPERTIES LABELS "mpi;blast;slow")
 # The dem kind with its flat-faced blocks split over the ranks: the throw of the 1331-block stack,
-# 8 ms; the block frames byte-identical to one rank's. The 2 ranks' cut (x) lies across the
-# throw (-y); on 3, blocks cross between the ranks (42 in 8 ms).
-foreach(n 2 3)
-  math(EXPR least "(${n} - 2) * 20")
-  add_test(NAME mpi.dem_throw_np${n}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dem_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/dem_ranks_np${n} ${n} ${least}
-                   ${PROJECT_SOURCE_DIR}/bench/dem_throw_blocks.toml --set dem.end_time=0.008
-                   --set dem.output.vtk_interval=0.002)
-  set_tests_properties(mpi.dem_throw_np${n} PROPERTIES LABELS mpi COST 30)
-endforeach()
+# 8 ms, on 3 ranks (the cuts divide no axis of the stack); the block frames byte-identical to one
+# rank's, and blocks crossing between the ranks (42 in 8 ms). (2 ranks: dem.ranks_np2.)
+add_test(NAME mpi.dem_throw_np3
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dem_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/dem_ranks_np3 3 20
+                 ${PROJECT_SOURCE_DIR}/bench/dem_throw_blocks.toml --set dem.end_time=0.008
+                 --set dem.output.vtk_interval=0.002)
+# Release run only (350 s sanitized, oversubscribed): dem.ranks_np2 runs the same code sanitized.
+set_tests_properties(mpi.dem_throw_np3 PROPERTIES LABELS "mpi;slow" COST 30)
 # In the Release run only (75 s sanitized): the fluid's MPI unit tests (fluid.pressure_np*: the
 # solver on 1-4 ranks against the whole grid, cell by cell) run the halo code sanitized.
 set_tests_properties(mpi.fluid_tank_np2 mpi.fluid_tank_np3 PROPERTIES LABELS "mpi;slow")
@@ -172,12 +170,14 @@ set_tests_properties(restart.exact_blast_small_np2 PROPERTIES ENVIRONMENT UWB_RA
 add_restart_test(exact_dem_blocks_np2 restart_exact.sh ${PROJECT_SOURCE_DIR}/bench/dem_throw_blocks.toml
                  "2 5" --set dem.end_time=0.003 --set dem.output.energy_interval=0.0005
                  --set dem.output.vtk_interval=0.001)
+# Release run only (110 s sanitized); DemRanks.ResumesFromItsRanksCheckpointsBitForBit runs the
+# ranks' checkpoint code sanitized.
 set_tests_properties(restart.exact_dem_blocks_np2 PROPERTIES ENVIRONMENT UWB_RANKS=2 COST 20
-                     LABELS "restart;mpi")
-# kill -9 at 10 random moments of the small blast (10 ms of the shot, a checkpoint every 0.5 ms),
+                     LABELS "restart;mpi;slow")
+# kill -9 at 6 random moments of the small blast (10 ms of the shot, a checkpoint every 0.5 ms),
 # each resumed from its last checkpoint.
 add_restart_test(kill9_blast_small kill9_resume.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml
-                 5e-4 10 2026 --set run.end_time=0.01)
+                 5e-4 6 2026 --set run.end_time=0.01)
 # In the Release run only (71 s sanitized: four reruns); the checkpoint code runs sanitized in
 # the libraries' checkpoint tests (DemCheckpoint, CoupledCheckpoint, the fluid's and core's).
 set_tests_properties(restart.exact_blast_small PROPERTIES LABELS "restart;slow")

@@ -94,8 +94,11 @@ TEST(DemRanks, ARepartitionHandsEveryBlockOnWithItsState) {
 /// or sleep states would let it slip.
 void stack_on_incline(double sleep_speed) {
   const par::Comm world = par::Comm::world();
+  // 50 mm cubes: the step (and the contact time) 5 times the 10 mm block's, so that 0.1 s takes
+  // 10 000 steps (each one a few collectives: cheap on 3 and 4 oversubscribed ranks).
+  constexpr double edge = 0.05, rounding = 2.5e-3;
   Params p;
-  p.dt = 2e-6;
+  p.dt = 1e-5;
   const double tilt = 20 * M_PI / 180;
   p.gravity = {9.81 * std::sin(tilt), 0, -9.81 * std::cos(tilt)};
   p.sleep_speed = sleep_speed;
@@ -104,32 +107,33 @@ void stack_on_incline(double sleep_speed) {
     System s = bench(p);
     s.add_wall(Wall::plane("floor", {}, {0, 0, 1}));
     LatticeFill f;
-    f.template_index = s.add_template(Template::rounded_box("cube", kA, kR, 2100));
-    f.first_centre = {kA / 2, kA / 2, kA / 2 + 1e-5};
-    f.spacing = {kA + 1e-5, kA + 1e-5, kA + 1e-5};
+    f.template_index = s.add_template(Template::rounded_box("cube", edge, rounding, 2100));
+    f.first_centre = {edge / 2, edge / 2, edge / 2 + 1e-5};
+    f.spacing = {edge + 1e-5, edge + 1e-5, edge + 1e-5};
     f.count = {2, 2, 2};
     lattice_fill(s, f);
     return s;
   };
   System one = build(), ranks = build();
-  // The first boundary at x = kA, between the stack's two columns; after, rank r + 1 takes
+  // The first boundary at x = edge, between the stack's two columns; after, rank r + 1 takes
   // rank r's region (mod the rank count).
   const int np = world.size();
-  const RankRegions before = slabs(np, 0, 0, kA * np);
+  const RankRegions before = slabs(np, 0, 0, edge * np);
   RankRegions after = before;
   for (int r = 0; r < np; ++r) after.boxes[(r + 1) % np] = before.boxes[r];
   ranks.distribute(world, before);
-  one.advance(25000), ranks.advance(25000);  // 0.05 s: settled
+  one.advance(5000), ranks.advance(5000);  // 0.05 s: settled (and asleep, if it may)
   ranks.synchronize();
   const std::vector<Vec3> x0 = ranks.position();
   const std::size_t asleep0 = ranks.num_asleep();
   ranks.set_regions(after);
-  one.advance(50000), ranks.advance(50000);  // 0.1 s at rest
+  const long long rest = 10000;  // 0.1 s
+  one.advance(rest), ranks.advance(rest);
   expect_same_bits(ranks, one);
   double drift = 0;
   for (std::size_t c = 0; c < x0.size(); ++c)
     drift = std::max(drift, norm(ranks.position()[c] - x0[c]));
-  EXPECT_LT(drift, 1e-4);  // m: the 0.1 mm
+  EXPECT_LT(drift, 1e-4);  // m: the 0.1 mm (in 0.1 s)
   if (sleep_speed > 0) {
     EXPECT_GT(asleep0, 0u);
     EXPECT_GE(ranks.num_asleep(), asleep0);
