@@ -52,6 +52,7 @@ void Solver::visit_state(Self& s, Visit&& visit) {
                          {"info/max_speed", &s.info_.max_speed}})
     visit(name, *v, Extent::fixed);
   visit("steps", s.steps_, Extent::fixed);
+  visit("regions_fired", s.regions_fired_, Extent::fixed);
   visit("sweep_order", s.sweep_order_, Extent::fixed);
   visit("info/pressure_iterations", s.info_.pressure_iterations, Extent::fixed);
 }

@@ -1,8 +1,11 @@
 // The state at t = 0: solid cells, water (below the level and in the boxes), the charge-gas
 // regions, the gases' adiabats and the pressure (hydrostatic or uniform, the charge's inside).
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
+#include "region_share.hpp"
 #include "uwblast/core/error.hpp"
 #include "uwblast/core/parallel_for.hpp"
 #include "uwblast/fluid/solver.hpp"
@@ -21,20 +24,6 @@ double box_overlap(const Box& bx, const Vec3& a, const Vec3& b) {
   return f;
 }
 
-bool inside(const GasRegion& r, const Vec3& x) {
-  const Vec3 d = x - r.center;
-  switch (r.shape) {
-    case GasRegion::Shape::Sphere:
-      return norm2(d) <= r.radius * r.radius;
-    case GasRegion::Shape::Cylinder:
-      return d.x * d.x + d.y * d.y <= r.radius * r.radius && std::abs(d.z) <= 0.5 * r.height;
-    case GasRegion::Shape::Box:
-      return std::abs(d.x) <= 0.5 * r.size.x && std::abs(d.y) <= 0.5 * r.size.y &&
-             std::abs(d.z) <= 0.5 * r.size.z;
-  }
-  return false;
-}
-
 }  // namespace
 
 void Solver::check_params() const {
@@ -51,6 +40,15 @@ void Solver::check_params() const {
   if (!(par_.inlet_water_fraction >= 0 && par_.inlet_water_fraction <= 1))
     throw Error("fluid: the inlet water fraction must lie in [0, 1]");
   if (!(par_.pressure_strain_tol > 0)) throw Error("fluid: the pressure tolerance must be > 0");
+  double t_prev = 0;
+  for (const auto& r : par_.gas_regions) {
+    if (!(r.start_time >= t_prev) || !std::isfinite(r.start_time))
+      throw Error(fmt::format(
+          "fluid: gas region start times must be finite, >= 0 and in firing order (a region "
+          "starting at {} s follows one at {} s)",
+          r.start_time, t_prev));
+    t_prev = r.start_time;
+  }
 }
 
 void Solver::initialise() {
@@ -62,6 +60,8 @@ void Solver::initialise() {
   });
   volume_norm_ = std::sqrt(comm_.sum_in_rank_order(v2));
   fill_water_and_gas();
+  regions_fired_ = std::count_if(par_.gas_regions.begin(), par_.gas_regions.end(),
+                                 [](const GasRegion& r) { return r.start_time <= 0; });
   set_gas_references();
   initialise_pressure();
 }
@@ -82,25 +82,18 @@ void Solver::mark_solids() {
 void Solver::fill_water_and_gas() {
   Box level{grid_.lo() - Vec3{1, 1, 1}, grid_.hi() + Vec3{1, 1, 1}};
   level.hi.z = par_.water_level;
-  constexpr int sub = 4;  // subsamples per axis for the gas regions' volume fractions
   parallel_for(nx_, ny_, nz_, [&](int i, int j, int k) {
     const std::size_t c = grid_.index(i, j, k);
     const Vec3 a{grid_.node(0, i), grid_.node(1, j), grid_.node(2, k)};
     const Vec3 b{grid_.node(0, i + 1), grid_.node(1, j + 1), grid_.node(2, k + 1)};
     double w = box_overlap(level, a, b);
     for (const auto& bx : par_.water_boxes) w = std::max(w, box_overlap(bx, a, b));
-    int in = 0;
-    for (int s = 0; s < sub * sub * sub; ++s) {
-      const Vec3 x{a.x + (b.x - a.x) * ((s % sub) + 0.5) / sub,
-                   a.y + (b.y - a.y) * ((s / sub % sub) + 0.5) / sub,
-                   a.z + (b.z - a.z) * ((s / (sub * sub)) + 0.5) / sub};
+    // The charge gas fraction of the cell: the regions filled at t = 0 (the others fire later).
+    const double g = sampled_share(a, b, [&](const Vec3& x) {
       for (const auto& r : par_.gas_regions)
-        if (inside(r, x)) {
-          ++in;
-          break;
-        }
-    }
-    const double g = double(in) / (sub * sub * sub);  // charge gas fraction of the cell
+        if (r.start_time <= 0 && inside(r, x)) return true;
+      return false;
+    });
     auto& alpha = f_.alpha;
     alpha[c] = f_.solid[c] ? 0.0 : w * (1 - g);
     f_.tag[c] = (1 - alpha[c]) > 0 ? std::min(1.0, g / std::max(1e-300, 1 - alpha[c])) : 0.0;

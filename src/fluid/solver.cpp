@@ -31,6 +31,7 @@ Solver::Solver(Grid grid, FluidParams params, par::Comm comm, int ghost_layers)
 }
 
 double Solver::step(double dt_cap) {
+  fire_due_regions();
   const double dt = choose_dt(dt_cap);
   check_dt(dt);
   info_ = StepInfo{};

@@ -32,6 +32,9 @@ double Solver::choose_dt(double dt_cap) const {
   // A charge starts far from equilibrium: take a small first step and let the limits engage.
   if (dt_prev_ == 0 && !par_.gas_regions.empty()) dt = std::min(dt, 0.1 * par_.dt_max);
   if (dt_prev_ == 0) dt = std::min(dt, first_step_limit(par_));  // even with a long dt_max
+  if (fire_step_limit_ > 0) dt = std::min(dt, fire_step_limit_);  // a delayed region just fired
+  // Land on the next delayed region's start (it fires at a step's start).
+  if (const double rest = next_region_time() - time_; rest > 0) dt = std::min(dt, rest);
   if (dt_prev_ > 0) {
     dt = std::min(dt, 1.5 * dt_prev_);
     if (last_gas_change_ > par_.max_gas_pressure_change)

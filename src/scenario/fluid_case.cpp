@@ -53,7 +53,8 @@ void schema(config::Section& root) {
   c.real("gas_constant", "J/(kg K)").def(287.05).gt(0).doc("Specific gas constant.");
   auto& r = root.array(
       "gas_region",
-      "High-pressure gas regions at t = 0 (all of the charge gas; the first sets its adiabat).");
+      "High-pressure gas regions (the charge gas; the first sets its adiabat), at t = 0 or "
+      "delayed, listed in firing order.");
   r.string("shape")
       .def(std::string("sphere"))
       .one_of({"sphere", "cylinder", "box"})
@@ -64,6 +65,12 @@ void schema(config::Section& root) {
   r.vec3("size", "m").def(std::vector<double>{0.04, 0.04, 0.04}).doc("Edge lengths (box).");
   r.real("pressure", "Pa").def(1e6).gt(0).doc("Initial gas pressure.");
   r.real("temperature", "K").def(578.0).gt(0).doc("Initial gas temperature (density p / (R T)).");
+  r.real("start_time", "s")
+      .def(0.0)
+      .ge(0)
+      .doc(
+          "When the region's gas appears (a delayed hole): it replaces the region's water at the "
+          "first step starting then, at `pressure`, its density on the first region's adiabat.");
   auto& o = root.array("obstacle", "Solid boxes (blocked cells: those whose centre lies inside).");
   o.vec3("lo", "m").doc("Low corner.");
   o.vec3("hi", "m").doc("High corner.");
@@ -143,6 +150,7 @@ fluid::GasRegion gas_region(const config::Table& r) {
                                : fluid::GasRegion::Shape::Box;
   g.center = r.vec3("center"), g.radius = r.real("radius"), g.height = r.real("height");
   g.size = r.vec3("size"), g.pressure = r.real("pressure"), g.temperature = r.real("temperature");
+  g.start_time = r.real("start_time");
   return g;
 }
 

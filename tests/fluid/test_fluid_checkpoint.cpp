@@ -21,7 +21,8 @@ Grid tank_grid(int n) {
   return Grid::uniform({0, 0, 0}, {0.1, 0.1, 0.15}, {n, n, n * 3 / 2});
 }
 
-std::unique_ptr<Solver> make_tank(int n = 8) {
+// delayed: a second, smaller region fires at 1.2e-4 s (about the 12th step).
+std::unique_ptr<Solver> make_tank(int n = 8, bool delayed = false) {
   FluidParams p;
   p.water_level = 0.12;
   GasRegion g;
@@ -29,6 +30,10 @@ std::unique_ptr<Solver> make_tank(int n = 8) {
   g.radius = 0.02;
   g.pressure = 3e5;
   p.gas_regions.push_back(g);
+  if (delayed) {
+    g.center = {0.05, 0.05, 0.1}, g.radius = 0.012, g.pressure = 5e5, g.start_time = 1.2e-4;
+    p.gas_regions.push_back(g);
+  }
   p.charge_burn = constant_heat(50.0, 2e-4);  // burning over the first steps
   auto s = std::make_unique<Solver>(tank_grid(n), p);
   // Particle inputs, as a coupler would leave them: the fraction falling in a corner, drag and
@@ -73,27 +78,38 @@ fs::path scratch(const std::string& name) {
   return d / "checkpoint.h5";
 }
 
-TEST(FluidCheckpoint, RestartAtAnyStepContinuesBitForBit) {
-  auto through = make_tank();
+void expect_restarts_exactly(bool delayed) {
+  auto through = make_tank(8, delayed);
   for (int s = 0; s < kSteps; ++s) through->step(1.0);
   ASSERT_GT(through->charge_heat_released(), 0.0);
+  ASSERT_EQ(through->regions_fired(), delayed ? 2u : 1u);
   // The burn and the pressure hierarchy's rebuilds (every 20 solves) fall between the stops.
   for (int k : {0, 1, 7, 20, 33}) {
     SCOPED_TRACE("stopped after step " + std::to_string(k));
     const fs::path file = scratch("restart_" + std::to_string(k));
     {
-      auto first = make_tank();
+      auto first = make_tank(8, delayed);
       for (int s = 0; s < k; ++s) first->step(1.0);
       checkpoint::Writer w(file);
       first->save(w, "fluid");
       w.commit();
     }
-    auto resumed = make_tank();
+    auto resumed = make_tank(8, delayed);
     resumed->load(checkpoint::Reader(file), "fluid");
     EXPECT_EQ(resumed->steps(), k);
     for (int s = k; s < kSteps; ++s) resumed->step(1.0);
     expect_same_state(*through, *resumed);
   }
+}
+
+TEST(FluidCheckpoint, RestartAtAnyStepContinuesBitForBit) {
+  expect_restarts_exactly(false);
+}
+
+// A delayed region fires between the stops (after step 7, before 20): a resumed run fires it
+// once, at the same step, whether the checkpoint was written before or after.
+TEST(FluidCheckpoint, RestartAcrossADelayedRegionContinuesBitForBit) {
+  expect_restarts_exactly(true);
 }
 
 TEST(FluidCheckpoint, RefusesAnotherGrid) {

@@ -24,7 +24,9 @@ struct Gas {
 // domain), no tangential velocity, inflow of water fraction inlet_water_fraction.
 enum class Boundary { Wall, Symmetry, PressureOutlet, VelocityInlet };
 
-/// A high-pressure region of charge gas at t = 0.
+/// A high-pressure region of charge gas: at t = 0, or later (a delayed hole of a multi-hole shot:
+/// it fills at the first step that starts at its start_time; the steps land on it). All regions
+/// share the charge gas's adiabat, set by the first; they are listed in firing order.
 struct GasRegion {
   enum class Shape { Sphere, Cylinder, Box } shape = Shape::Sphere;
   Vec3 center;
@@ -33,6 +35,7 @@ struct GasRegion {
   Vec3 size{0.02, 0.02, 0.02};  // box edge lengths
   double pressure = 1e6;        // Pa
   double temperature = 578;     // K (sets the gas density p / (R T))
+  double start_time = 0;        // s: when its gas appears (0: in the state at t = 0)
 };
 
 /// The charge's burn: what it adds to the charge gas (the tagged gas) over one step, as heat and

@@ -131,6 +131,15 @@ class Solver {
   /// The charge's burn (FluidParams::charge_burn), known once the gas state is.
   void set_charge_burn(ChargeBurn burn);
 
+  // ---- delayed gas regions (delayed_charge.cpp) ----
+  /// Region r's sampled volume and the pores the current eps leaves of it (any time; collective).
+  ChargeFill region_fill(std::size_t r) const;
+  /// The pressure region r's gas will have when it fills (its density on the charge's adiabat);
+  /// an Error once it has filled.
+  void set_region_pressure(std::size_t r, double pressure);
+  /// How many gas regions hold their gas so far (those at t = 0 and the delayed ones that fired).
+  std::size_t regions_fired() const { return std::size_t(regions_fired_); }
+
   /// Set a uniform face velocity (tests): u_d = v[d] on every open face.
   void set_uniform_velocity(const Vec3& v);
 
@@ -166,6 +175,10 @@ class Solver {
   void fill_water_and_gas();
   void set_gas_references();
   void initialise_pressure();
+  // Delayed gas regions (delayed_charge.cpp).
+  void fire_due_regions();
+  void fire_region(const GasRegion& r);
+  double next_region_time() const;  // start of the next region to fire (inf: none)
   // Boundary conditions (boundary.cpp).
   void classify_faces();
   // Gas and charge state (gas_state.cpp).
@@ -233,6 +246,8 @@ class Solver {
   double contact_heat_step_ = 0;              // J of this step's heat shared by the solid wetted
   double mass_step_ = 0, mass_added_ = 0;     // kg of charge gas made in this step, in all
   long long steps_ = 0;
+  long long regions_fired_ = 0;  // gas regions holding their gas (FluidParams order)
+  double fire_step_limit_ = 0;   // > 0: the step after a region fired (its first-step limit)
   int sweep_order_ = 0;
   StepInfo info_;
   std::unique_ptr<PressureSolver> psolve_;
