@@ -18,10 +18,20 @@ add_test(NAME cli.run_bubble COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DCASE=${PROJ
          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_bubble -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake)
 add_test(NAME docs.case_reference_in_sync COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
          -DDOC=${PROJECT_SOURCE_DIR}/docs/case-reference.md -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_in_sync.cmake)
+# `uwblast validate --only PREFIX [ARGS]` as the CTest validate.PREFIX, on one OpenMP thread as
+# the CLI runs' --threads 1 (`validate` has no such option; OpenMP would take every core): ctest
+# -j2 runs another test beside it, and two threads spinning at each barrier for a core the other
+# test holds made validate.dem.stack_at_rest take 190 s instead of 65 s. Every case writes
+# byte-identical JSON on 1 and 2 threads (the DEM and the cell loops are deterministic for any
+# thread count; the Dem*.BitIdentical* and parallel_for tests set their thread counts themselves).
+function(add_validate_test prefix)
+  add_test(NAME validate.${prefix} COMMAND ${UWB} validate ${ARGN} --only ${prefix})
+  set_tests_properties(validate.${prefix} PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+endfunction()
 # The fast verification cases, one CTest per library prefix.
 foreach(prefix coupling dem fluid.rayleigh_plesset fluid.hydrostatic fluid.obstacle_hydrostatic
                fluid.mass_conservation fluid.tank_bubble fluid.velocity_inlet)
-  add_test(NAME validate.${prefix} COMMAND ${UWB} validate --fast --only ${prefix})
+  add_validate_test(${prefix} --fast)
 endforeach()
 # The DEM cases take 27 s in Release and 215 s sanitized, the longest ASan test: they stay in the
 # Release run; the DEM's unit tests (tests/dem) and the blast and restart runs exercise the same
@@ -35,7 +45,7 @@ set_tests_properties(validate.fluid.velocity_inlet PROPERTIES LABELS slow)
 set_tests_properties(validate.fluid.tank_bubble PROPERTIES LABELS slow)
 # Known failure, kept visible: the Martin & Moyce surge front at T = 0.62 is 13 % ahead (limit
 # 10 %) on every grid (issue 5). scripts/test.sh leaves the label out; `uwblast validate` shows it.
-add_test(NAME validate.fluid.dam_break COMMAND ${UWB} validate --fast --only fluid.dam_break)
+add_validate_test(fluid.dam_break --fast)
 set_tests_properties(validate.fluid.dam_break PROPERTIES LABELS known_failure)
 find_program(CHROMIUM NAMES chromium chromium-browser REQUIRED)
 add_test(NAME report.opens_in_browser COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DCHROMIUM=${CHROMIUM}

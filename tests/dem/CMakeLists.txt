@@ -8,7 +8,7 @@ gtest_discover_tests(uwblast_dem_tests DISCOVERY_TIMEOUT 60)
 set_source_files_properties(test_blocks.cpp test_bonds.cpp test_dem_checkpoint.cpp PROPERTIES
                             SKIP_UNITY_BUILD_INCLUSION ON)
 # The slow verification case (not in `validate --fast`): the 1331-block stack at rest.
-add_test(NAME validate.dem.stack_at_rest COMMAND ${UWB} validate --only dem.stack_at_rest)
+add_validate_test(dem.stack_at_rest)
 # COST: a fresh build folder has no timings; the longest tests start first (no lone tail).
 set_tests_properties(validate.dem.stack_at_rest PROPERTIES LABELS slow TIMEOUT 1800 COST 100)
 # A short DEM run through the CLI: the throw of the stack, with its VTK series and summary.
@@ -19,7 +19,7 @@ add_test(NAME cli.run_dem_throw COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
 # Known failure, kept visible: the elastic cube gas gains 5e-3 of its energy (limit 1e-3): the
 # face contact's weights follow the overlap area without the matching lateral force
 # (docs/theory.md, "Flat-faced blocks", phase 2). scripts/test.sh leaves the label out.
-add_test(NAME validate.dem.block_gas COMMAND ${UWB} validate --only dem.block_gas)
+add_validate_test(dem.block_gas)
 set_tests_properties(validate.dem.block_gas PROPERTIES LABELS known_failure)
 # The DEM over MPI ranks against the same system on one, on 1 to 4 ranks.
 add_executable(uwblast_dem_ranks_tests test_dem_ranks.cpp ${PROJECT_SOURCE_DIR}/tests/parallel/mpi_main.cpp)
