@@ -6,9 +6,11 @@
 #include <cmath>
 
 #include "uwblast/core/error.hpp"
+#include "uwblast/scenario/field/bench.hpp"
 #include "uwblast/scenario/field/bubble_size.hpp"
 #include "uwblast/scenario/field/explosive.hpp"
 #include "uwblast/scenario/field/fragmentation.hpp"
+#include "uwblast/scenario/field/rock_mass.hpp"
 
 using uwb::Error;
 namespace fld = uwb::scenario::field;  // qualified: unity builds merge test files
@@ -97,4 +99,62 @@ TEST(RosinRammler, SamplesFollowTheTruncatedCurve) {
     d = std::max({d, std::abs(F - double(i) / N), std::abs(F - double(i + 1) / N)});
   }
   EXPECT_LT(d, 1.63 / std::sqrt(double(N)));
+}
+
+TEST(RockMass, FragmentsFillTheZoneWithTheCurvesSizes) {
+  // A 2 x 4.5 x 1.5 m zone, x50 0.2 m, n 1.2, kept between 0.1 and 0.4 m.
+  const fld::RosinRammler rr{0.2, 1.2};
+  const double lo = 0.1, hi = 0.4;
+  const uwb::Box zone{{0, 0, 0}, {2.0, 4.5, 1.5}};
+  const auto f = fld::split_rock_mass(zone, rr, lo, hi, 11);
+  ASSERT_GT(f.size(), 1000u);
+  double v = 0;
+  for (const auto& x : f) {
+    v += x.volume();
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_GE(x.edges[d], lo * (1 - 1e-12));
+      EXPECT_GE(x.centre[d] - 0.5 * x.edges[d], zone.lo[d] - 1e-12);
+      EXPECT_LE(x.centre[d] + 0.5 * x.edges[d], zone.hi[d] + 1e-12);
+    }
+  }
+  EXPECT_NEAR(v, 13.5, 1e-9);  // inside the zone and filling it: no overlap, no gap
+  // The volume passing each size follows the truncated curve within 0.06 (a guillotine cuts in
+  // steps, so the sizes come in bands; measured: 0.238, 0.519, 0.799 at 0.2, 0.5, 0.8; 2124
+  // fragments).
+  const double p_lo = rr.passing(lo), p_hi = rr.passing(hi);
+  for (double p : {0.2, 0.5, 0.8}) {
+    const double x = fld::size_passing_by_volume(f, p);
+    const double G = (rr.passing(x) - p_lo) / (p_hi - p_lo);
+    EXPECT_NEAR(G, p, 0.06) << "size " << x << " m passes " << p << " of the volume";
+  }
+  EXPECT_EQ(f.size(), fld::split_rock_mass(zone, rr, lo, hi, 11).size());  // seeded
+}
+
+TEST(FieldBench, HolesRockAndWaterFromTheDesign) {
+  fld::FieldBench b;  // issue 17's default: 3 holes of 1 kg of emulsion, 5 m of row, 8 m of water
+  b.explosive = &fld::explosive("emulsion");
+  // 1 kg at 1200 kg/m^3 in a 51 mm hole: 0.408 m of column.
+  EXPECT_NEAR(b.charge_length(), 1.0 / (1200 * M_PI * 0.051 * 0.051 / 4), 1e-12);
+  // Cole at the charge's centre: 0.693 kg of TNT at 9.3 m.
+  const double R = fld::cole_bubble(b.explosive->tnt_equivalent(1.0), 9.5 - 0.204).max_radius;
+  EXPECT_NEAR(b.bubble_radius(), R, 1e-3);
+  const uwb::Box d = b.domain(), z = b.broken_zone();
+  EXPECT_NEAR(d.hi.x - b.x_face(), 3 * b.bubble_radius(), 1e-12);          // water ahead of the face
+  EXPECT_NEAR(d.hi.z, 1.5 + 8.0 + 1.0, 1e-12);             // bench, water, air
+  EXPECT_NEAR(z.size().x, 2.0, 1e-12);                     // twice the burden
+  EXPECT_NEAR(b.hole(0).x, b.x_face() - 1.0, 1e-12);       // a burden behind the face
+  EXPECT_NEAR(b.hole(2).y - b.hole(1).y, 5.0 / 3, 1e-12);  // the spacing
+  EXPECT_NEAR(b.hole(1).y, b.y_axis(), 1e-12);             // the middle hole on the axis
+  // The rock and the broken zone tile the bench behind the face, without overlap.
+  double v = z.size().x * z.size().y * z.size().z;
+  for (const auto& r : b.rock()) {
+    v += r.size().x * r.size().y * r.size().z;
+    double overlap = 1;
+    for (int a = 0; a < 3; ++a)
+      overlap *= std::max(0.0, std::min(r.hi[a], z.hi[a]) - std::max(r.lo[a], z.lo[a]));
+    EXPECT_EQ(overlap, 0.0);
+  }
+  EXPECT_NEAR(v, b.x_face() * d.hi.y * 1.5, 1e-9);
+  // The gas region: the charge column, or two radii when that is taller.
+  EXPECT_NEAR(b.charge_region_bounds(0).hi.z, std::max(b.charge_length(), 0.6), 1e-12);
 }

@@ -16,7 +16,7 @@ void declare_dem_keys(config::Section& d, const DemKeyDefaults& def) {
       .le(1)
       .doc("Step as a fraction of the Rayleigh time when dt = 0.");
   d.real("skin", "m")
-      .def(0.5e-3)
+      .def(def.skin)
       .gt(0)
       .doc("Verlet skin of the neighbour lists (rebuilt when a sphere moved skin/2).");
   d.string("normal_model")

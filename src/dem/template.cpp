@@ -1,4 +1,5 @@
 // Clump templates and wall factories.
+#include <algorithm>
 #include <cmath>
 
 #include "uwblast/core/error.hpp"
@@ -96,6 +97,27 @@ Template Template::rounded_box(std::string name, double edge, double rounding, d
   t.mass = density * t.volume;
   const double i = t.mass * edge * edge / 6.0;
   t.inertia = {i, i, i, 0, 0, 0};
+  return t;
+}
+
+Template Template::rounded_cuboid(std::string name, Vec3 edges, double rounding, double density,
+                                  int material) {
+  const double e_min = std::min({edges.x, edges.y, edges.z});
+  if (!(e_min > 0) || !(rounding > 0) || !(rounding <= 0.5 * e_min))
+    throw Error("DEM template '" + name +
+                "': a rounded cuboid needs edges > 0 and 0 < rounding <= the smallest edge / 2");
+  Template t;
+  t.name = std::move(name);
+  t.box = BoxShape{0.5 * edges, rounding, material};
+  t.volume = edges.x * edges.y * edges.z;
+  t.mass = density * t.volume;
+  const Vec3 e2{edges.x * edges.x, edges.y * edges.y, edges.z * edges.z};
+  t.inertia = {t.mass * (e2.y + e2.z) / 12,
+               t.mass * (e2.x + e2.z) / 12,
+               t.mass * (e2.x + e2.y) / 12,
+               0,
+               0,
+               0};
   return t;
 }
 

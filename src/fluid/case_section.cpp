@@ -2,10 +2,10 @@
 
 namespace uwb::fluid {
 
-void declare_fluid_keys(config::Section& f) {
+void declare_fluid_keys(config::Section& f, double dt_max) {
   const FluidParams d;  // the defaults
   f.real("dt_max", "s")
-      .def(d.dt_max)
+      .def(dt_max > 0 ? dt_max : d.dt_max)
       .gt(0)
       .doc(
           "Fluid step cap (the study's 5e-5 s; the solver also limits it by CFL and the bubble "

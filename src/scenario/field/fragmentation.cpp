@@ -41,21 +41,25 @@ RosinRammler kuz_ram(const BlastDesign& d) {
   return rr;
 }
 
+double SplitMix64::uniform() {
+  std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return (double(z >> 11) + 0.5) * 0x1.0p-53;
+}
+
+double truncated_size(const RosinRammler& rr, double x_min, double x_max, double u) {
+  const double p_lo = rr.passing(x_min), p_hi = rr.passing(x_max);
+  return std::clamp(rr.size_passing(p_lo + u * (p_hi - p_lo)), x_min, x_max);
+}
+
 std::vector<double> sample_sizes(const RosinRammler& rr, double x_min, double x_max,
                                  std::size_t count, std::uint64_t seed) {
   if (!(x_min > 0 && x_max > x_min)) throw Error("sample_sizes: needs 0 < x_min < x_max");
-  const double p_lo = rr.passing(x_min), p_hi = rr.passing(x_max);
   std::vector<double> x(count);
-  std::uint64_t s = seed;
-  for (auto& v : x) {
-    // splitmix64: portable, so a seed gives the same bench everywhere.
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    z ^= z >> 31;
-    const double u = (double(z >> 11) + 0.5) * 0x1.0p-53;
-    v = std::clamp(rr.size_passing(p_lo + u * (p_hi - p_lo)), x_min, x_max);
-  }
+  SplitMix64 rng(seed);
+  for (auto& v : x) v = truncated_size(rr, x_min, x_max, rng.uniform());
   return x;
 }
 

@@ -14,6 +14,7 @@ namespace uwb::dem {
 /// Defaults of the DEM keys that differ between case kinds.
 struct DemKeyDefaults {
   double dt = 0;  // s; 0 = rayleigh_fraction x the Rayleigh time
+  double skin = 0.5e-3;  // m, the Verlet skin (the study's blocks: 10 mm)
   // The default block's normal law: the flat-faced block is verified with the clipped law (a
   // pull at opening contacts levers a cube over its edge; docs/theory.md).
   std::string normal_model = "hertz_clipped";

@@ -83,6 +83,10 @@ struct Template {
   /// mass see the same block whatever its contact shape; docs/theory.md).
   static Template rounded_box(std::string name, double edge, double rounding, double density,
                               int material = 0);
+  /// A flat-faced cuboid (a rock fragment): outer edges `edges`, rounding radius `rounding`
+  /// (<= half the smallest edge), the solid cuboid's mass, inertia m (b^2 + c^2) / 12 and volume.
+  static Template rounded_cuboid(std::string name, Vec3 edges, double rounding, double density,
+                                 int material = 0);
   /// Puts every sphere (or the box) on material m.
   void set_material(int m);
   static double filling_offset(double edge, int n) { return 0.5 * edge - filling_radius(edge, n); }

@@ -11,8 +11,8 @@ namespace uwb::fluid {
 
 /// Declares in `fluid` (a kind's [fluid] section) the time stepping (dt_max, cfl,
 /// max_gas_pressure_change), the water and air properties, the outlet pressure and the pressure
-/// solve's tolerance.
-void declare_fluid_keys(config::Section& fluid);
+/// solve's tolerance. dt_max > 0: the kind's default step cap (else the study's).
+void declare_fluid_keys(config::Section& fluid, double dt_max = 0);
 
 /// FluidParams with the keys of declare_fluid_keys taken from the checked [fluid] section; the
 /// other members keep their defaults.

@@ -36,6 +36,20 @@ double powder_factor(const BlastDesign& d);
 /// leaves the model (n <= 0).
 RosinRammler kuz_ram(const BlastDesign& d);
 
+/// splitmix64: uniform numbers in (0, 1), the same stream for a seed on every machine.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : s_(seed) {}
+  double uniform();
+
+ private:
+  std::uint64_t s_;
+};
+
+/// The size that a uniform u in (0, 1) picks from `rr` truncated to [x_min, x_max] (inverse
+/// transform of the passing curve).
+double truncated_size(const RosinRammler& rr, double x_min, double x_max, double u);
+
 /// `count` sizes drawn from `rr` truncated to [x_min, x_max] (inverse transform of the passing
 /// curve; the same seed gives the same sizes on every machine).
 std::vector<double> sample_sizes(const RosinRammler& rr, double x_min, double x_max,

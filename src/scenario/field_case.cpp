@@ -1,0 +1,289 @@
+// kind = "field": a field-scale underwater channel bench (issue 17). A row of holes fires one
+// after the other (delayed gas regions) behind the free face of a rock bench under water; the
+// broken row is flat-faced fragments from the design's fragment-size distribution; the water
+// domain is sized from each charge's bubble. Settle, shoot until the blocks rest or end_time,
+// then summary.json, series, VTK, the pile profile and figures. Runs over MPI ranks.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <optional>
+
+#include "uwblast/cfddem/case_section.hpp"
+#include "uwblast/cfddem/driver.hpp"
+#include "uwblast/core/log.hpp"
+#include "uwblast/core/progress.hpp"
+#include "uwblast/dem/case_section.hpp"
+#include "uwblast/scenario/blast/charge.hpp"
+#include "uwblast/scenario/field/bubble_size.hpp"
+#include "uwblast/scenario/field/output.hpp"
+#include "uwblast/scenario/field/setup.hpp"
+#include "uwblast/scenario/kind.hpp"
+#include "uwblast/scenario/rank_summary.hpp"
+#include "uwblast/scenario/restart.hpp"
+#include "uwblast/scenario/sanity.hpp"
+
+namespace uwb::scenario {
+namespace {
+
+using namespace field;
+using cfddem::CoupledDriver;
+
+// The fragments with buoyancy while they settle (before the fluid exists).
+void set_buoyancy(dem::System& s, double rho_water, const Vec3& g, double water_level) {
+  const auto vol = s.volume();
+  for (std::size_t c = 0; c < s.num_clumps(); ++c)
+    s.external_force()[c] = s.position()[c].z < water_level ? -rho_water * vol[c] * g : Vec3{};
+}
+
+struct Settled {
+  std::vector<Vec3> x;
+  std::vector<Quat> q;
+};
+
+// The fragments settled under gravity and buoyancy, or nothing when a stop came first.
+std::optional<Settled> settle(const FieldSetup& f, const std::vector<Fragment>& frags,
+                              const dem::Params& par, Checkpointer& ckpt, const par::Comm& comm) {
+  Settled s;
+  if (ckpt.resumed_phase() == "shot") {
+    ckpt.resume()->get("settled/position", s.x);
+    ckpt.resume()->get("settled/orientation", s.q);
+    return s;
+  }
+  dem::Params sp = par;
+  sp.sleep_speed = 0;  // the bench settles whole
+  dem::System d(sp);
+  build_dem(d, f, frags);
+  set_buoyancy(d, f.fluid.rho_water, par.gravity, f.bench.water_level());
+  dem::split_by_blocks(d, comm);
+  if (ckpt.resumed_phase() == "settle") d.load(*ckpt.resume(), "settle/dem/");
+  Progress prog("settle", f.settle_time);
+  const long long n = std::llround(f.settle_time / d.dt());
+  while (d.steps() < n) {
+    const bool stop = ckpt.stop_here(d.time());
+    ckpt.at_step_boundary(d.time(), stop, "settle",
+                          [&](checkpoint::Writer& w) { d.save(w, "settle/dem/"); });
+    if (stop) return std::nullopt;
+    d.advance(std::min(n - d.steps(), 500LL));
+    prog.update(d.time(), d.steps());
+  }
+  d.synchronize();
+  return Settled{d.position(), d.orientation()};
+}
+
+// Each hole's gas from the pores of its region at t = 0: E = eta m Q in them (the first hole
+// sets the charge gas's adiabat; the later ones take their pressure on it).
+nlohmann::json place_charges(const FieldSetup& f, CoupledDriver& drv, fluid::Solver& fl) {
+  drv.prime_fraction();
+  const FieldBench& b = f.bench;
+  const Explosive& x = *b.explosive;
+  const blast::Explosive gas{x.heat_of_explosion, x.gas_yield * 1e-3, x.gas_mass_fraction, x.gamma};
+  nlohmann::json holes = nlohmann::json::array();
+  for (int k = 0; k < b.holes; ++k) {
+    const fluid::ChargeFill fill = fl.region_fill(std::size_t(k));
+    if (fill.cells == 0 || !(fill.pore_volume > 0))
+      throw Error(fmt::format(
+          "field: hole {}'s gas region reaches no open fluid cell; refine fluid.fine_cell or "
+          "enlarge holes.region_radius",
+          k));
+    const blast::ChargeState st = blast::charge_state(gas, b.charge_mass, f.eta, fill.pore_volume);
+    if (k == 0)
+      fl.start_charge(st.density, st.pressure);
+    else
+      fl.set_region_pressure(std::size_t(k), st.pressure);
+    log::info(
+        "field: hole {} at {:.0f} ms: E = {:.3g} MJ in {:.3g} m^3 of pores ({:.3g} m^3 region, {} "
+        "cells): p0 = {:.3g} MPa",
+        k, 1e3 * k * b.delay, 1e-6 * st.energy, fill.pore_volume, fill.region_volume, fill.cells,
+        1e-6 * st.pressure);
+    holes.push_back({{"t_fire_ms", 1e3 * k * b.delay},
+                     {"energy_J", st.energy},
+                     {"pressure_Pa", st.pressure},
+                     {"pore_volume_m3", fill.pore_volume},
+                     {"region_volume_m3", fill.region_volume}});
+  }
+  return holes;
+}
+
+struct ShotState {
+  const Settled& settled;
+  dem::System& dem;
+  fluid::Solver& fluid;
+  CoupledDriver& drv;
+  FieldRecorder& rec;
+  double rest_since = -1;
+  void save(checkpoint::Writer& w) const {
+    w.put("settled/position", settled.x);
+    w.put("settled/orientation", settled.q);
+    dem.save(w, "dem/");
+    fluid.save(w, "fluid");
+    drv.save(w, "coupled");
+    rec.save(w, "recorder/");
+    checkpoint::put_member(w, "shot/rest_since", rest_since);
+  }
+  void load(const checkpoint::Reader& r) {
+    dem.load(r, "dem/");
+    fluid.load(r, "fluid");
+    drv.load(r, "coupled");
+    rec.load(r, "recorder/");
+    checkpoint::get_member(r, "shot/rest_since", rest_since);
+  }
+};
+
+// Until every block rests for 50 ms after the last hole's bubble had time to act (a Cole
+// period after it fired), end_time, or a stop.
+void shoot(ShotState& st, const FieldSetup& f, double end_time, Checkpointer& ckpt,
+           const DemSanity& sanity) {
+  const double period =
+      cole_bubble(f.bench.explosive->tnt_equivalent(f.bench.charge_mass), f.bench.water_level())
+          .period;
+  const double quiet_from = (f.bench.holes - 1) * f.bench.delay + period;
+  Progress prog("field", end_time);
+  prog.may_end_early("when every block rests");
+  while (st.fluid.time() < end_time - 0.5 * st.dem.dt()) {
+    const bool stop = ckpt.stop_here(st.fluid.time());
+    ckpt.at_step_boundary(st.fluid.time(), stop, "shot",
+                          [&](checkpoint::Writer& w) { st.save(w); });
+    if (stop) break;
+    st.drv.step(1e300);
+    st.rec.sample(st.drv, st.dem, st.fluid, false);
+    if (st.drv.fluid_steps() % 10 == 0) sanity.check(st.dem);
+    int moving = 0;
+    for (auto& v : st.dem.velocity()) moving += norm(v) > f.rest_speed;
+    prog.set_note(fmt::format("{} of {} holes fired, {} blocks moving", st.fluid.regions_fired(),
+                              f.bench.holes, moving));
+    prog.update(st.fluid.time(), st.drv.fluid_steps());
+    if (moving > 0 || st.fluid.time() < quiet_from) {
+      st.rest_since = -1;
+      continue;
+    }
+    if (st.rest_since < 0) st.rest_since = st.fluid.time();
+    if (st.fluid.time() - st.rest_since >= 0.05) break;
+  }
+  sanity.check(st.dem);
+  prog.finish(st.fluid.time(), st.drv.fluid_steps());
+}
+
+// The design's keys: what the bench, its fragments and its bubbles came out as.
+nlohmann::json design_keys(const FieldSetup& f, const std::vector<Fragment>& frags) {
+  const FieldBench& b = f.bench;
+  return {{"explosive", b.explosive->name},
+          {"holes", b.holes},
+          {"charge_mass_kg", b.charge_mass},
+          {"charge_length_m", b.charge_length()},
+          {"powder_factor_kg_m3", b.charge_mass / (b.burden * b.spacing() * b.height)},
+          {"cole_bubble_radius_m", b.bubble_radius()},
+          {"fragment_sizes", f.kuz_ram_sizes ? "kuz_ram" : "given"},
+          {"rosin_rammler_x50_m", f.sizes.x50},
+          {"rosin_rammler_n", f.sizes.n},
+          {"fragments_x50_by_volume_m", size_passing_by_volume(frags, 0.5)},
+          {"domain_m", {b.domain().hi.x, b.domain().hi.y, b.domain().hi.z}}};
+}
+
+nlohmann::json run(const config::Table& c, const RunContext& ctx) {
+  const FieldSetup f = FieldSetup::from(c);
+  const auto frags = fragments(f);
+  dem::Params dp = dem::dem_params(c.sub("dem"));
+  const Box d = f.bench.domain();
+  dp.bounds_lo = d.lo - Vec3{0.1, 0.1, 0.1}, dp.bounds_hi = d.hi + Vec3{0.1, 0.1, 20.0};
+  log::info(
+      "field: {} fragments of the broken row (x50 {:.3g} m by volume; {} x50 {:.3g} m, n {:.3g})",
+      frags.size(), size_passing_by_volume(frags, 0.5), f.kuz_ram_sizes ? "Kuz-Ram" : "given",
+      f.sizes.x50, f.sizes.n);
+  Checkpointer ckpt(c.sub("run"), ctx);
+  const auto settled = settle(f, frags, dp, ckpt, ctx.comm);
+  if (!settled) return {{"stopped_in", "settle"}};
+  dem::System dem(dp);
+  build_dem(dem, f, frags);
+  for (std::size_t i = 0; i < frags.size(); ++i)
+    dem.set_position(int(i), settled->x[i], settled->q[i]);
+  const auto opt = cfddem::coupled_options(c.sub("coupling"));
+  fluid::FluidParams fp = fluid_params(f);
+  // Over MPI ranks a cell of the broken zone weighs its blocks' DEM steps (docs/performance.md).
+  const double steps = std::min(double(opt.dem_steps_per_fluid_step), fp.dt_max / dem.dt());
+  fp.partition_work.push_back(
+      {f.bench.broken_zone(), 3.2 * steps * std::pow(f.fine_cell / f.sizes.x50, 3)});
+  fluid::Solver fluid(build_grid(f), fp, ctx.comm,
+                      cfddem::coupling_ghost_layers(opt, dem.equivalent_diameter(), f.fine_cell));
+  CoupledDriver drv(dem, fluid, opt);
+  const nlohmann::json holes = place_charges(f, drv, fluid);
+  std::vector<Vec3> half(frags.size());
+  for (std::size_t i = 0; i < frags.size(); ++i) half[i] = 0.5 * frags[i].edges;
+  const auto& r = c.sub("run");
+  FieldRecorder rec(ctx.out_dir, f, dem.position(), dem.tag(), half, r.real("series_interval"),
+                    r.real("vtk_interval"), ctx.comm.root());
+  double energy = 0;
+  for (auto& h : holes) energy += h["energy_J"].get<double>();
+  const DemSanity sanity(dem, "dem.dt", energy);
+  ShotState st{*settled, dem, fluid, drv, rec};
+  if (ckpt.resumed_phase() == "shot")
+    st.load(*ckpt.resume());
+  else
+    rec.sample(drv, dem, fluid, true);
+  try {
+    shoot(st, f, r.real("end_time"), ckpt, sanity);
+  } catch (const std::exception& e) {
+    rec.abort();
+    throw Error(fmt::format("field: the run stopped at t = {:.4g} ms after {} fluid steps: {}",
+                            fluid.time() * 1e3, drv.fluid_steps(), e.what()));
+  }
+  nlohmann::json s = rec.finish(drv, dem, fluid);
+  s.update(design_keys(f, frags));
+  s["holes_fired"] = fluid.regions_fired();
+  s["hole_charges"] = holes;
+  s["cells"] = fluid.global_grid().cells();
+  s["end_time_s"] = fluid.time();
+  s["fluid_steps"] = drv.fluid_steps();
+  const double n = double(std::max(1LL, drv.fluid_steps()));
+  s["fluid_s_per_step"] = drv.timings().fluid_s / n;
+  s["dem_s_per_fluid_step"] = drv.timings().dem_s / n;
+  s["coupling_s_per_fluid_step"] = drv.timings().coupling_s / n;
+  add_rank_share(s, dem);
+  return s;
+}
+
+void check(const config::Table& c, CaseCheck& k) {
+  const auto &h = c.sub("holes"), &r = c.sub("rock"), &b = c.sub("bench");
+  k.require(explosive(h.str("explosive")).detonates, h, "explosive",
+            "black_powder deflagrates: the field bench has no burn per hole yet (the laboratory's "
+            "kind = \"blast\" has it); allowed here: anfo, emulsion");
+  k.require(h.real("region_radius") >= 1.5 * c.real("fluid.fine_cell") * (1 - 1e-9), h,
+            "region_radius",
+            fmt::format("the gas region needs at least 1.5 fine cells ({:g} m)",
+                        1.5 * c.real("fluid.fine_cell")));
+  k.require(r.real("x_max") > r.real("x_min"), r, "x_max", "must exceed rock.x_min");
+  const double zone = b.real("broken_depth") > 0 ? b.real("broken_depth") : 2 * b.real("burden");
+  k.require(zone > b.real("burden"), b, "broken_depth", "must exceed bench.burden");
+  if (!k.diagnostics().empty()) return;
+  FieldSetup f;
+  try {
+    f = FieldSetup::from(c);
+  } catch (const Error& e) {  // the design outside Kuz-Ram's range
+    k.require(false, r, "x50", e.what());
+    return;
+  }
+  const Box z = f.bench.broken_zone();
+  const double blocks = z.size().x * z.size().y * z.size().z / std::pow(f.sizes.x50, 3);
+  const Box d = f.bench.domain();
+  const double cells = d.size().x * d.size().y * d.size().z / std::pow(f.fine_cell, 3) * 0.5;
+  const double fluid_steps = c.real("run.end_time") / c.real("fluid.dt_max");
+  k.estimate(
+      {blocks * 8 * kBytesPerSphere + cells * kBytesPerCell,
+       blocks * 8 * fluid_steps * 30 / kSphereStepsPerS + cells * fluid_steps / kCellStepsPerS,
+       fmt::format("about {:.0f} blocks, {:.3g} cells, {:.3g} fluid steps", blocks, cells,
+                   fluid_steps)},
+      c, "rock.x_min");
+}
+
+}  // namespace
+
+Kind field_kind() {
+  return {"field",
+          "A field-scale underwater channel bench: delayed holes, Rosin-Rammler fragments, a "
+          "water domain from Cole's bubble (coupled CFD-DEM, over MPI ranks)",
+          add_field_schema,
+          run,
+          check,
+          true};
+}
+
+}  // namespace uwb::scenario
