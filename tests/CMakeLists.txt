@@ -149,6 +149,19 @@ set_tests_properties(mpi.dem_throw_np3 PROPERTIES LABELS "mpi;slow" COST 30)
 # In the Release run only (75 s sanitized): the fluid's MPI unit tests (fluid.pressure_np*: the
 # solver on 1-4 ranks against the whole grid, cell by cell) run the halo code sanitized.
 set_tests_properties(mpi.fluid_tank_np2 mpi.fluid_tank_np3 PROPERTIES LABELS "mpi;slow")
+# The field bench (kind = "field", issue 17): the small bench's outputs and its second hole
+# firing at 5 ms; on 2 and 3 ranks (the fragments split with the fluid's boxes, the holes' gas in
+# another rank's cells) against one: summary and series to 1e-9, the fluid frames one dataset.
+add_test(NAME field.small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/field_small.sh ${UWB}
+                                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/field_small)
+foreach(n 2 3)
+  add_test(NAME mpi.field_small_np${n}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/field_ranks_np${n} ${n} vtk/fluid.pvd
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/field_small.toml)
+  set_tests_properties(mpi.field_small_np${n} PROPERTIES LABELS mpi COST 20)
+endforeach()
+set_tests_properties(mpi.field_small_np3 PROPERTIES LABELS "mpi;slow")
 # Exact restart (issue 18): stopped at several step boundaries (the settle, the shot's start,
 # its middle, after the late switch), resumed, compared with the run that never stopped.
 function(add_restart_test name script)
@@ -166,6 +179,11 @@ add_restart_test(exact_dem_throw restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/de
                  "1 7 23")
 add_restart_test(exact_fluid_tank restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml
                  "1 30 60" --set fluid.end_time=0.003)
+# The field bench stopped in the settle, at the shot's start, before and after the second hole
+# fires (5 ms), resumed.
+add_restart_test(exact_field_small restart_exact.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/field_small.toml
+                 "1 2 15 30")
+set_tests_properties(restart.exact_field_small PROPERTIES LABELS "restart;slow")
 # The fluid tank on 2 ranks (one checkpoint file a rank), stopped and resumed on 2.
 add_restart_test(exact_fluid_tank_np2 restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml
                  "30" --set fluid.end_time=0.002)
