@@ -32,8 +32,8 @@ double rel_imbalance(const ExchangeTotals& t) {
 // pressure gradient: the sum over blocks equals minus the sum over cells of (S - K u) V.
 TEST(Coupler, MomentumBalanceInAMovingCase) {
   const auto grid = uwb::Grid(uwb::graded_nodes(0, 0.2, 0.02, 0.08, 0.12, 0.01),
-                                uwb::graded_nodes(0, 0.1, 0.02, 0.04, 0.06, 0.01),
-                                uwb::graded_nodes(0, 0.1, 0.02, 0.0, 0.03, 0.01));
+                              uwb::graded_nodes(0, 0.1, 0.02, 0.04, 0.06, 0.01),
+                              uwb::graded_nodes(0, 0.1, 0.02, 0.0, 0.03, 0.01));
   for (bool pressure_reaction : {false, true}) {
     CouplingOptions o = options_for("full");
     o.forces.added_mass = true;
@@ -64,8 +64,8 @@ TEST(Coupler, MomentumBalanceInAMovingCase) {
 
 TEST(Coupler, PressureGradientForceInAUniformGradient) {
   const auto grid = uwb::Grid(uwb::graded_nodes(0, 0.2, 0.02, 0.08, 0.12, 0.01),
-                                uwb::graded_nodes(0, 0.1, 0.02, 0.04, 0.06, 0.01),
-                                uwb::graded_nodes(0, 0.1, 0.02, 0.0, 0.03, 0.01));
+                              uwb::graded_nodes(0, 0.1, 0.02, 0.04, 0.06, 0.01),
+                              uwb::graded_nodes(0, 0.1, 0.02, 0.0, 0.03, 0.01));
   const Vec3 gp{4.1e4, -1.3e4, 2.2e4};
   PrescribedFlow f(grid);
   f.set_pressure([&](const Vec3& x) { return 2e5 + dot(gp, x); });
@@ -121,7 +121,9 @@ TEST(Coupler, SettlingSphereReachesDallavalleTerminalVelocity) {
   o.two_way = false;
   Coupler c(grid, {}, o);
   const double dt = 1e-4;
-  for (int n = 0; n < 20000 && b.x[0].z > 0.1; ++n) {
+  // 1 s: the speed approaches its terminal value by a factor 5 every 0.1 s (2e-7 of it at 1 s,
+  // 500 times inside the tolerance; 6e-14 at 2 s).
+  for (int n = 0; n < 10000 && b.x[0].z > 0.1; ++n) {
     c.update_fraction(b.view(), dt);
     c.exchange(b.view(), f.view(), dt);
     b.v[0] += dt * (c.force(0) / b.m[0] + g);
@@ -176,8 +178,8 @@ TEST(Coupler, OneWayLeavesTheFluidAloneAndBadInputIsAnError) {
 // stencils are cut). The linear momentum balance is untouched.
 TEST(Coupler, TorqueReactionIsACoupleOfMinusTheTorque) {
   const auto grid = uwb::Grid(uwb::graded_nodes(0, 0.2, 0.02, 0.08, 0.12, 0.01),
-                                uwb::graded_nodes(0, 0.1, 0.02, 0.04, 0.06, 0.01),
-                                uwb::graded_nodes(0, 0.1, 0.02, 0.0, 0.03, 0.01));
+                              uwb::graded_nodes(0, 0.1, 0.02, 0.04, 0.06, 0.01),
+                              uwb::graded_nodes(0, 0.1, 0.02, 0.0, 0.03, 0.01));
   CouplingOptions o = options_for("full");
   o.forces.drag = "none", o.forces.pressure = "none", o.forces.lift = "none";
   PrescribedFlow f(grid);
