@@ -151,15 +151,22 @@ set_tests_properties(mpi.dem_throw_np3 PROPERTIES LABELS "mpi;slow" COST 30)
 set_tests_properties(mpi.fluid_tank_np2 mpi.fluid_tank_np3 PROPERTIES LABELS "mpi;slow")
 # The field bench (kind = "field", issue 17): the small bench's outputs and its second hole
 # firing at 5 ms; on 2 and 3 ranks (the fragments split with the fluid's boxes, the holes' gas in
-# another rank's cells) against one: summary and series to 1e-9, the fluid frames one dataset.
+# another rank's cells) against one: summary to 1e-9, series to 1e-8 (the blocks' kinetic energy
+# 1.4e-9 off on 3 ranks 0.4 ms after the firing, all else 1e-11), the fluid frames one dataset,
+# to 0.5 ms after the second hole. The pressure solve to 1e-12: at the default 1e-8 the step
+# after a firing ends one iteration apart on 1 and 2 ranks (a 1.4e-8 offset of the bubble's
+# pressure from then on); later the blocks' collisions amplify the ranks' round-off (4e-8 at
+# 12 ms, the coupled kinds' usual growth).
 add_test(NAME field.small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/field_small.sh ${UWB}
                                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/field_small)
 foreach(n 2 3)
   add_test(NAME mpi.field_small_np${n}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/field_ranks_np${n} ${n} vtk/fluid.pvd
-                   ${CMAKE_CURRENT_SOURCE_DIR}/data/field_small.toml)
-  set_tests_properties(mpi.field_small_np${n} PROPERTIES LABELS mpi COST 20)
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/field_small.toml --set run.end_time=0.0055
+                   --set fluid.pressure_tolerance=1e-12 --set run.vtk_interval=0.002)
+  set_tests_properties(mpi.field_small_np${n} PROPERTIES LABELS mpi COST 20
+                       ENVIRONMENT SERIES_REL=1e-8)
 endforeach()
 set_tests_properties(mpi.field_small_np3 PROPERTIES LABELS "mpi;slow")
 # Exact restart (issue 18): stopped at several step boundaries (the settle, the shot's start,

@@ -6,11 +6,13 @@
 #include <cmath>
 
 #include "uwblast/core/error.hpp"
+#include "uwblast/fluid/rayleigh_plesset.hpp"
 #include "uwblast/scenario/field/bench.hpp"
 #include "uwblast/scenario/field/bubble_size.hpp"
 #include "uwblast/scenario/field/explosive.hpp"
 #include "uwblast/scenario/field/fragmentation.hpp"
 #include "uwblast/scenario/field/rock_mass.hpp"
+#include "uwblast/scenario/field/setup.hpp"
 
 using uwb::Error;
 namespace fld = uwb::scenario::field;  // qualified: unity builds merge test files
@@ -139,12 +141,12 @@ TEST(FieldBench, HolesRockAndWaterFromTheDesign) {
   const double R = fld::cole_bubble(b.explosive->tnt_equivalent(1.0), 9.5 - 0.204).max_radius;
   EXPECT_NEAR(b.bubble_radius(), R, 1e-3);
   const uwb::Box d = b.domain(), z = b.broken_zone();
-  EXPECT_NEAR(d.hi.x - b.x_face(), 3 * b.bubble_radius(), 1e-12);          // water ahead of the face
-  EXPECT_NEAR(d.hi.z, 1.5 + 8.0 + 1.0, 1e-12);             // bench, water, air
-  EXPECT_NEAR(z.size().x, 2.0, 1e-12);                     // twice the burden
-  EXPECT_NEAR(b.hole(0).x, b.x_face() - 1.0, 1e-12);       // a burden behind the face
-  EXPECT_NEAR(b.hole(2).y - b.hole(1).y, 5.0 / 3, 1e-12);  // the spacing
-  EXPECT_NEAR(b.hole(1).y, b.y_axis(), 1e-12);             // the middle hole on the axis
+  EXPECT_NEAR(d.hi.x - b.x_face(), 3 * b.bubble_radius(), 1e-12);  // water ahead of the face
+  EXPECT_NEAR(d.hi.z, 1.5 + 8.0 + 1.0, 1e-12);                     // bench, water, air
+  EXPECT_NEAR(z.size().x, 2.0, 1e-12);                             // twice the burden
+  EXPECT_NEAR(b.hole(0).x, b.x_face() - 1.0, 1e-12);               // a burden behind the face
+  EXPECT_NEAR(b.hole(2).y - b.hole(1).y, 5.0 / 3, 1e-12);          // the spacing
+  EXPECT_NEAR(b.hole(1).y, b.y_axis(), 1e-12);                     // the middle hole on the axis
   // The rock and the broken zone tile the bench behind the face, without overlap.
   double v = z.size().x * z.size().y * z.size().z;
   for (const auto& r : b.rock()) {
@@ -157,4 +159,26 @@ TEST(FieldBench, HolesRockAndWaterFromTheDesign) {
   EXPECT_NEAR(v, b.x_face() * d.hi.y * 1.5, 1e-9);
   // The gas region: the charge column, or two radii when that is taller.
   EXPECT_NEAR(b.charge_region_bounds(0).hi.z, std::max(b.charge_length(), 0.6), 1e-12);
+}
+
+TEST(FieldCharge, TheRegionsBubbleIsColes) {
+  // The default hole (1 kg of emulsion at 9.3 m, eta 0.38) in a region of 0.3 m radius: the
+  // Rayleigh-Plesset bubble of its gas reaches Cole's R_max; with E = eta m Q alone it falls
+  // short (the large start volume keeps a third of the energy in the gas).
+  fld::FieldSetup f;
+  f.bench.explosive = &fld::explosive("emulsion");
+  f.eta = 0.38;
+  const double depth = 9.3, p_h = 1.01325e5 + 998 * 9.81 * depth, v0 = 4.0 / 3 * M_PI * 0.027;
+  const double cole = fld::cole_bubble(f.bench.explosive->tnt_equivalent(1.0), depth).max_radius;
+  auto r_max = [&](double share) {
+    uwb::fluid::BubbleParams p;
+    p.R0 = 0.3, p.p_inf = p_h, p.gamma = 1.25;
+    p.p_gas0 = 0.25 * share * 1.0 * f.bench.explosive->heat_of_explosion / v0;
+    return uwb::fluid::integrate_bubble(p, 0.5, 1e-9, true).R_max;
+  };
+  f.bubble_equivalent = true;
+  EXPECT_NEAR(r_max(fld::region_energy_share(f, v0, p_h)) / cole, 1.0, 0.02);
+  f.bubble_equivalent = false;
+  EXPECT_DOUBLE_EQ(fld::region_energy_share(f, v0, p_h), 0.38);
+  EXPECT_LT(r_max(0.38) / cole, 0.86);
 }

@@ -70,8 +70,8 @@ std::optional<Settled> settle(const FieldSetup& f, const std::vector<Fragment>& 
   return Settled{d.position(), d.orientation()};
 }
 
-// Each hole's gas from the pores of its region at t = 0: E = eta m Q in them (the first hole
-// sets the charge gas's adiabat; the later ones take their pressure on it).
+// Each hole's gas from the pores of its region at t = 0 (the first hole sets the charge gas's
+// adiabat; the later ones take their pressure on it).
 nlohmann::json place_charges(const FieldSetup& f, CoupledDriver& drv, fluid::Solver& fl) {
   drv.prime_fraction();
   const FieldBench& b = f.bench;
@@ -85,7 +85,8 @@ nlohmann::json place_charges(const FieldSetup& f, CoupledDriver& drv, fluid::Sol
           "field: hole {}'s gas region reaches no open fluid cell; refine fluid.fine_cell or "
           "enlarge holes.region_radius",
           k));
-    const blast::ChargeState st = blast::charge_state(gas, b.charge_mass, f.eta, fill.pore_volume);
+    const double share = region_energy_share(f, fill.pore_volume, fill.ambient_pressure);
+    const blast::ChargeState st = blast::charge_state(gas, b.charge_mass, share, fill.pore_volume);
     if (k == 0)
       fl.start_charge(st.density, st.pressure);
     else
@@ -97,6 +98,7 @@ nlohmann::json place_charges(const FieldSetup& f, CoupledDriver& drv, fluid::Sol
         1e-6 * st.pressure);
     holes.push_back({{"t_fire_ms", 1e3 * k * b.delay},
                      {"energy_J", st.energy},
+                     {"energy_share", share},
                      {"pressure_Pa", st.pressure},
                      {"pore_volume_m3", fill.pore_volume},
                      {"region_volume_m3", fill.region_volume}});

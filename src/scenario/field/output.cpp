@@ -75,12 +75,12 @@ void FieldRecorder::write_vtk(const cfddem::CoupledDriver& drv, const dem::Syste
   std::vector<float> alpha(n), p(n), eps(n), tag(n);
   for (std::size_t c = 0; c < n; ++c)
     alpha[c] = float(fl.alpha()[c]), p[c] = float(fl.pressure()[c]), eps[c] = float(fl.eps()[c]),
-    tag[c] = float(fl.charge_fraction()[c]);
+    tag[c] = float(fl.charge_fraction()[c] * (1 - fl.alpha()[c]));  // of the cell, not of its gas
   const std::string fn = write_fluid_frame(
       fl, dir_, fmt::format("fluid_{:05}", vtk_frame_),
       {vtk::Field::scalar("water_fraction", alpha), vtk::Field::scalar("pressure", p),
        vtk::Field::vector("velocity", fl.velocity()), vtk::Field::scalar("fluid_fraction", eps),
-       vtk::Field::scalar("charge_gas_fraction", tag)});
+       vtk::Field::scalar("charge_gas_volume_fraction", tag)});
   fluid_pvd_.add(fl.time(), fn.substr(4));  // the .pvd sits in vtk/
   ++vtk_frame_;
 }

@@ -55,6 +55,13 @@ void hole_keys(config::Section& root) {
           "Share of the heat of explosion in the gas bubble: 0.38, the bubble energy of Cole's "
           "R_max = 3.38 (W / Z)^(1/3) m (1.58 MJ per kg of TNT; Underwater Explosions, 1948; "
           "docs/theory.md).");
+  h.string("region_energy")
+      .def(std::string("bubble"))
+      .one_of({"bubble", "eta"})
+      .doc(
+          "What the gas region holds: bubble (the energy that makes its bubble the one a charge "
+          "of eta m Q makes, its large start volume counted; docs/theory.md) or eta (eta m Q, "
+          "the laboratory's rule: a smaller bubble).");
   h.real("region_radius", "m")
       .def(0.3)
       .gt(0)
@@ -79,6 +86,13 @@ void rock_keys(config::Section& root) {
       .gt(0)
       .le(0.5)
       .doc("Rounding radius of a fragment's edges, as a share of its smallest edge.");
+  r.real("joint_aperture", "m")
+      .def(0.002)
+      .ge(0)
+      .doc(
+          "Open joints between the fragments: each is this much smaller than its cell of the "
+          "partition along every edge (the blast dilates the rock; closed joints would leave "
+          "every vertical face at exactly zero overlap, touching or not by round-off).");
   r.real("x_min", "m").def(0.1).gt(0).doc("Smallest fragment modelled (finer rock is left out).");
   r.real("x_max", "m").def(0.4).gt(0).doc("Largest fragment.");
   r.real("x50", "m").def(0.0).ge(0).doc("Median fragment size (0: Kuz-Ram from the design).");

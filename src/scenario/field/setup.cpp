@@ -51,6 +51,7 @@ FieldSetup FieldSetup::from(const config::Table& t) {
   FieldSetup s;
   s.bench = bench_of(t);
   s.eta = t.real("holes.eta");
+  s.bubble_equivalent = t.str("holes.region_energy") == "bubble";
   s.sizes = sizes_of(t, s.bench, s.kuz_ram_sizes);
   const auto& r = t.sub("rock");
   s.x_min = r.real("x_min"), s.x_max = r.real("x_max");
@@ -58,6 +59,10 @@ FieldSetup FieldSetup::from(const config::Table& t) {
     throw Error(fmt::format("{}: key 'x_max' = {:g} m must exceed x_min = {:g} m", r.where("x_max"),
                             s.x_max, s.x_min));
   s.seed = std::uint64_t(r.integer("seed"));
+  s.joint_aperture = r.real("joint_aperture");
+  if (!(s.joint_aperture < 0.2 * s.x_min))
+    throw Error(fmt::format("{}: key 'joint_aperture' = {:g} m must be below x_min / 5 = {:g} m",
+                            r.where("joint_aperture"), s.joint_aperture, 0.2 * s.x_min));
   s.rock = {"rock", r.real("youngs_modulus"), r.real("poisson_ratio")};
   s.rock_contact = {r.real("restitution"), r.real("friction"), 0.0};
   s.rock_density = r.real("density"), s.rounding_fraction = r.real("rounding_fraction");
@@ -73,8 +78,24 @@ FieldSetup FieldSetup::from(const config::Table& t) {
   return s;
 }
 
+double region_energy_share(const FieldSetup& f, double v0, double p_h) {
+  if (!f.bubble_equivalent) return f.eta;
+  const FieldBench& b = f.bench;
+  const double mQ = b.charge_mass * b.explosive->heat_of_explosion;
+  const double v_max = f.eta * mQ / p_h;  // Rayleigh: the bubble's work against p_h
+  if (!(v_max > v0))
+    throw Error(fmt::format(
+        "field: the gas region's pores ({:.3g} m^3) exceed the bubble of its charge ({:.3g} m^3): "
+        "reduce holes.region_radius",
+        v0, v_max));
+  // A gas that starts in V0 still holds E (V0 / V_max)^(gamma - 1) at the bubble's maximum.
+  return p_h * (v_max - v0) / (1 - std::pow(v0 / v_max, b.explosive->gamma - 1)) / mQ;
+}
+
 std::vector<Fragment> fragments(const FieldSetup& s) {
-  return split_rock_mass(s.bench.broken_zone(), s.sizes, s.x_min, s.x_max, s.seed);
+  auto f = split_rock_mass(s.bench.broken_zone(), s.sizes, s.x_min, s.x_max, s.seed);
+  for (auto& x : f) x.edges -= Vec3{s.joint_aperture, s.joint_aperture, s.joint_aperture};
+  return f;
 }
 
 int layer_of(const FieldBench& b, const Vec3& c) {

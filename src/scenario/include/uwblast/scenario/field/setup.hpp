@@ -22,9 +22,11 @@ void add_field_schema(config::Section& root);
 struct FieldSetup {
   FieldBench bench;
   double eta = 0;                 // share of the heat in the bubble
+  bool bubble_equivalent = true;  // holes.region_energy = "bubble" (else "eta")
   RosinRammler sizes;             // the fragments' sizes (Kuz-Ram unless given)
   bool kuz_ram_sizes = true;      // sizes from the design (else blocks.x50, blocks.uniformity)
   double x_min = 0, x_max = 0;    // m, the sizes the model keeps
+  double joint_aperture = 0;      // m, the open joints between fragments
   std::uint64_t seed = 1;         // of the partition of the broken zone
   dem::Material rock;             // elastic constants
   dem::Interaction rock_contact;  // block-block and block-rock
@@ -35,7 +37,14 @@ struct FieldSetup {
   static FieldSetup from(const config::Table& t);
 };
 
-/// The broken zone's fragments (seeded).
+/// The share of m Q a hole's gas region holds, its pores `pore_volume` (m^3) under the water's
+/// pressure `ambient_pressure` (Pa): eta (holes.region_energy = "eta"), or what makes its bubble
+/// the one a charge of eta m Q makes (Cole's for eta = 0.38): E_r = p_h (V_max - V0) /
+/// (1 - (V0 / V_max)^(gamma - 1)), V_max = eta m Q / p_h (docs/theory.md, "The region's energy").
+double region_energy_share(const FieldSetup& f, double pore_volume, double ambient_pressure);
+
+/// The broken zone's fragments (seeded), each joint_aperture smaller than its cell of the
+/// partition along every edge.
 std::vector<Fragment> fragments(const FieldSetup& s);
 /// Layer of a block by its height in the bench: 0 lower, 1 middle, 2 upper third.
 int layer_of(const FieldBench& b, const Vec3& centre);
