@@ -79,7 +79,10 @@ nlohmann::json place_charges(const FieldSetup& f, CoupledDriver& drv, fluid::Sol
   const blast::Explosive gas{x.heat_of_explosion, x.gas_yield * 1e-3, x.gas_mass_fraction, x.gamma};
   nlohmann::json holes = nlohmann::json::array();
   for (int k = 0; k < b.holes; ++k) {
-    const fluid::ChargeFill fill = fl.region_fill(std::size_t(k));
+    fluid::ChargeFill fill = fl.region_fill(std::size_t(k));
+    // The first hole's cells hold its placeholder gas: the water column's pressure on them is
+    // the solver's, from before the gas was put in.
+    if (k == 0) fill.ambient_pressure = fl.charge_fill().ambient_pressure;
     if (fill.cells == 0 || !(fill.pore_volume > 0))
       throw Error(fmt::format(
           "field: hole {}'s gas region reaches no open fluid cell; refine fluid.fine_cell or "
@@ -92,10 +95,10 @@ nlohmann::json place_charges(const FieldSetup& f, CoupledDriver& drv, fluid::Sol
     else
       fl.set_region_pressure(std::size_t(k), st.pressure);
     log::info(
-        "field: hole {} at {:.0f} ms: E = {:.3g} MJ in {:.3g} m^3 of pores ({:.3g} m^3 region, {} "
-        "cells): p0 = {:.3g} MPa",
-        k, 1e3 * k * b.delay, 1e-6 * st.energy, fill.pore_volume, fill.region_volume, fill.cells,
-        1e-6 * st.pressure);
+        "field: hole {} at {:.0f} ms: E = {:.3g} MJ ({:.3g} m Q) in {:.3g} m^3 of pores ({:.3g} "
+        "m^3 region, {} cells) under {:.3g} kPa of water: p0 = {:.3g} MPa",
+        k, 1e3 * k * b.delay, 1e-6 * st.energy, share, fill.pore_volume, fill.region_volume,
+        fill.cells, 1e-3 * fill.ambient_pressure, 1e-6 * st.pressure);
     holes.push_back({{"t_fire_ms", 1e3 * k * b.delay},
                      {"energy_J", st.energy},
                      {"energy_share", share},
