@@ -9,6 +9,12 @@ bash scripts/install-deps.sh
 # scripts/build.sh); folders configured before keep their setting.
 export UWBLAST_UNITY=1
 bash scripts/build.sh release
+# The tests' OpenMP threads wait asleep at a barrier, not spinning (libgomp spins first by
+# default): ctest -j2 keeps both cores busy, and a thread spinning for a partner that waits for
+# the core another test holds burns that core. The Dem, Coupler, AddedMass, ChargeBurn and
+# Fluid unit tests took 48 s of CPU spinning against 12 s asleep; the same threads, the same
+# results (the tests that count their threads set them).
+export OMP_WAIT_POLICY=passive
 # Label known_failure: checks that fail today and are tracked in an open issue (see tests/CMakeLists.txt).
 (cd build && ctest --output-on-failure -j "$(nproc)" --timeout 900 -LE known_failure)
 if [ "${UWBLAST_SKIP_ASAN:-0}" != 1 ]; then
