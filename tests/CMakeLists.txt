@@ -54,6 +54,7 @@ add_test(NAME report.opens_in_browser COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DCH
 # The blast's report as an engineer's: pile, velocities, bubble, charge, cost; profile first.
 add_test(NAME report.blast_in_browser COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DCHROMIUM=${CHROMIUM}
          -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_blast
+         -DFROM=${CMAKE_CURRENT_BINARY_DIR}/blast_small
          "-DGROUPS=pile;velocities;bubble;charge;cost" "-DLEAD=pile_profile;velocities" -DNESTED=1
          "-DREASON=no front block reached 100 mm"
          -P ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser.cmake)
@@ -90,6 +91,10 @@ set_tests_properties(blast.charge_threshold PROPERTIES LABELS "slow;blast" COST 
 add_test(NAME blast.small_scenario COMMAND ${CMAKE_COMMAND} -DUWB=${UWB}
          -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/blast_small
          -P ${CMAKE_CURRENT_SOURCE_DIR}/blast_small.cmake)
+# Its run folder (`-q run blast_small.toml --threads 1`) is the run that report.blast_in_browser
+# and vtk.blocks_in_paraview check: the same command gives the same files (11 s sanitized each).
+set_tests_properties(blast.small_scenario PROPERTIES FIXTURES_SETUP blast_small_run)
+set_tests_properties(report.blast_in_browser PROPERTIES FIXTURES_REQUIRED blast_small_run)
 # Runs that survive (issue 18): run folders, signals, blow-ups, the bubble's first step, MPI
 # ranks and the whole-case checks, through the CLI.
 foreach(group folders signal blowup fluid mpi check)
@@ -230,8 +235,9 @@ add_test(NAME style.size_rule COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR
 # (pvpython, python3-paraview): block count and orientations read back; skipped without it.
 add_test(NAME vtk.blocks_in_paraview
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vtk_blocks.sh ${UWB} ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/vtk_blocks)
-set_tests_properties(vtk.blocks_in_paraview PROPERTIES SKIP_RETURN_CODE 77)
+                 ${CMAKE_CURRENT_BINARY_DIR}/vtk_blocks ${CMAKE_CURRENT_BINARY_DIR}/blast_small)
+set_tests_properties(vtk.blocks_in_paraview PROPERTIES SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED blast_small_run)
 # The longest of the rest, started first in a fresh build folder (Release and sanitized).
 set_tests_properties(restart.kill9_blast_small PROPERTIES COST 90)
 set_tests_properties(validate.dem restart.exact_blast_small validate.coupling PROPERTIES COST 60)

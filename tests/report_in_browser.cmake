@@ -1,11 +1,17 @@
 # The HTML report opens in headless Chromium with every figure decoded; a broken figure is caught.
 # The results come in the groups named by GROUPS (ids, in this order), every number with at most
 # 4 significant digits and no raw JSON; LEAD names the figures that come first, in order; NESTED:
-# objects shown as tables; REASON: the start of a null key's reason shown beside it.
+# objects shown as tables; REASON: the start of a null key's reason shown beside it. FROM: the
+# folder of the same run (`-q run CASE --threads 1`) made by another test (a CTest fixture), copied
+# instead of run again (the end of this test breaks one of its figures).
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${UWB} -q run ${CASE} --out ${OUT} --threads 1 RESULT_VARIABLE rc OUTPUT_QUIET)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "run failed")
+if(DEFINED FROM)
+  file(COPY ${FROM}/ DESTINATION ${OUT})
+else()
+  execute_process(COMMAND ${UWB} -q run ${CASE} --out ${OUT} --threads 1 RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "run failed")
+  endif()
 endif()
 function(load_report result)
   execute_process(COMMAND ${UWB} report ${OUT} RESULT_VARIABLE rc OUTPUT_QUIET)
