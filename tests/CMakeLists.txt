@@ -152,7 +152,8 @@ add_test(NAME mpi.dem_throw_np3
 # Release run only (350 s sanitized, oversubscribed): dem.ranks_np2 runs the same code sanitized.
 set_tests_properties(mpi.dem_throw_np3 PROPERTIES LABELS "mpi;slow" COST 30)
 # In the Release run only (75 s sanitized): the fluid's MPI unit tests (fluid.pressure_np*: the
-# solver on 1-4 ranks against the whole grid, cell by cell) run the halo code sanitized.
+# solver on 1-4 ranks against the whole grid, cell by cell; 1 and 2 sanitized) and
+# mpi.coupled_stack_np3 run the halo code sanitized.
 set_tests_properties(mpi.fluid_tank_np2 mpi.fluid_tank_np3 PROPERTIES LABELS "mpi;slow")
 # The field bench (kind = "field", issue 17): the small bench's outputs and its second hole
 # firing at 5 ms; on 2 and 3 ranks (the fragments split with the fluid's boxes, the holes' gas in
