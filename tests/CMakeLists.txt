@@ -43,6 +43,12 @@ set_tests_properties(validate.fluid.velocity_inlet PROPERTIES LABELS slow)
 # And the tank bubble (12 s in Release, 64 s sanitized): the fluid's unit and MPI tests run the
 # same solver sanitized.
 set_tests_properties(validate.fluid.tank_bubble PROPERTIES LABELS slow)
+# And the tank at rest, with and without the bench's blocked cells (4 s in Release, 17 and 18 s
+# sanitized): fluid.pressure_np1/np2 run the same Solver sanitized on a tank with walls, the
+# pressure outlet, a free surface and an obstacle's blocked cells (FluidSolverRanks, the whole
+# grid and the split one), as do the FluidSolver unit tests.
+set_tests_properties(validate.fluid.hydrostatic validate.fluid.obstacle_hydrostatic
+                     PROPERTIES LABELS slow)
 # Known failure, kept visible: the Martin & Moyce surge front at T = 0.62 is 13 % ahead (limit
 # 10 %) on every grid (issue 5). scripts/test.sh leaves the label out; `uwblast validate` shows it.
 add_validate_test(fluid.dam_break --fast)
