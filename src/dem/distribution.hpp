@@ -15,7 +15,7 @@ struct Distribution {
   RankRegions regions, pending;
   bool repartition = false;        // pending holds new regions, taken at the next rebuild
   bool assigned = false;           // ownership set from the (replicated) build
-  double ghost_range = 0;          // centre distance within which a block may touch an owned one
+  double ghost_range = 0;  // b_max + 1.5 skin: a block of bound b within b + this of a region
   std::vector<char> owned, local;  // per clump: integrated here; owned or a ghost here
   std::vector<std::vector<int>> send;  // per rank: own clumps it holds as ghosts
   long long migrations = 0;            // clumps this rank handed to another

@@ -107,8 +107,9 @@ void System::distribute(par::Comm comm, RankRegions regions) {
   double bmax = 0;
   for (double b : blocks_.bound) bmax = std::max(bmax, b);
   // A pair is listed when the centres are closer than the bounds and the skin; both centres
-  // lie within skin / 2 of where they were at the build (the owner's is in its region).
-  ranks_->ghost_range = 2 * bmax + 1.5 * params_.skin;
+  // lie within skin / 2 of where they were at the build (the owner's is in its region). So a
+  // block of bound b may touch another rank's blocks within b + b_max + 1.5 skin of its region.
+  ranks_->ghost_range = bmax + 1.5 * params_.skin;
   ranks_->send.resize(comm.size());
   if (!initialized_ || dirty_) return;  // the first step's rebuild splits it
   // A running system (every rank holds the same state): its lists for this rank's blocks now,
@@ -229,7 +230,7 @@ void System::relist_ranks() {
     d.send[q].clear();
     if (q == me) continue;
     for (int c = 0; c < n; ++c)
-      if (d.owned[c] && d.regions.near(q, cl_.pos[c], d.ghost_range)) {
+      if (d.owned[c] && d.regions.near(q, cl_.pos[c], d.ghost_range + blocks_.bound[c])) {
         d.send[q].push_back(c);
         pack_state(out[q], kGhost, cl_, sleep_, c);
       }

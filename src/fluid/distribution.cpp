@@ -46,8 +46,18 @@ void Solver::make_halos() {
   for (int d = 0; d < 3; ++d) {
     own_lo_[d] = own.lo[d] - stored_.lo[d], own_hi_[d] = own.hi[d] - stored_.lo[d];
     at_lo_[d] = stored_.lo[d] == 0, at_hi_[d] = stored_.hi[d] == global_.n(d);
+    // The stencil stages run on the owned cells and kGhost layers around them; the ghosts
+    // beyond (the coupling's reach) take their values from the exchanges after each stage.
+    run_lo_[d] = std::max(0, own_lo_[d] - kGhost);
+    run_hi_[d] = std::min(grid_.n(d), own_hi_[d] + kGhost);
   }
   if (comm_.size() > 1) halos_ = std::make_unique<Halos>(comm_, decomp_, ghost_);
+}
+
+Solver::RunBox Solver::run_faces(int d) const {
+  RunBox b;
+  for (int a = 0; a < 3; ++a) b.lo[a] = run_lo_[a], b.hi[a] = run_hi_[a] + (a == d ? 1 : 0);
+  return b;
 }
 
 bool Solver::owns(std::size_t c) const {

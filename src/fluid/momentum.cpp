@@ -59,9 +59,11 @@ void Solver::predict_momentum_axis(double dt) {
   auto& us = f_.ustar[D];
   auto& beta = f_.beta[D];
   const double g_d = par_.gravity[D];
+  const RunBox run = run_faces(D);  // exchange_faces fills the rest
   parallel_for_rows(m_.fn[D][0], m_.fn[D][1], m_.fn[D][2], [&](int j, int k) {
-    std::size_t f = face_index(D, 0, j, k);
-    for (int i = 0; i < m_.fn[D][0]; ++i, ++f) {
+    if (!run.has_row(j, k)) return;
+    std::size_t f = face_index(D, run.lo[0], j, k);
+    for (int i = run.lo[0]; i < run.hi[0]; ++i, ++f) {
       if (open[f] != kFaceOpen) {  // closed: zero; inlet: the inflow, not corrected
         us[f] = open[f] == kFaceInlet ? u[f] : 0.0, beta[f] = 0;
         continue;

@@ -205,9 +205,11 @@ void Solver::correct_velocity(double p_top) {
   const int n = grid_.n(D);
   const auto& open = f_.open[D];
   auto& u = f_.uf[D];
+  const RunBox run = run_faces(D);  // exchange_faces fills the rest
   parallel_for_rows(m_.fn[D][0], m_.fn[D][1], m_.fn[D][2], [&](int j, int k) {
-    std::size_t f = face_index(D, 0, j, k);
-    for (int i = 0; i < m_.fn[D][0]; ++i, ++f) {
+    if (!run.has_row(j, k)) return;
+    std::size_t f = face_index(D, run.lo[0], j, k);
+    for (int i = run.lo[0]; i < run.hi[0]; ++i, ++f) {
       if (!open[f]) {
         u[f] = 0;
         continue;

@@ -110,9 +110,12 @@ void Solver::vof_sweep(double dt) {
   const auto& u = f_.uf[D];
   const auto& open = f_.open[D];
   auto fraction = [&](std::size_t c) { return std::clamp(q[c] * f_.inv_eps_old[c], 0.0, 1.0); };
+  // On the run box: the ghosts beyond take q, alpha and the tag from the exchanges after.
+  const RunBox run_f = run_faces(D), run_c = run_cells();
   parallel_for_rows(m_.fn[D][0], m_.fn[D][1], m_.fn[D][2], [&](int j, int k) {
-    std::size_t f = face_index(D, 0, j, k);
-    for (int i = 0; i < m_.fn[D][0]; ++i, ++f) {
+    if (!run_f.has_row(j, k)) return;
+    std::size_t f = face_index(D, run_f.lo[0], j, k);
+    for (int i = run_f.lo[0]; i < run_f.hi[0]; ++i, ++f) {
       F[f] = 0;
       if (!open[f] || u[f] == 0) continue;
       const int ijk[3] = {i, j, k};
@@ -140,8 +143,9 @@ void Solver::vof_sweep(double dt) {
     }
   });
   parallel_for_rows(nx_, ny_, nz_, [&](int j, int k) {
+    if (!run_c.has_row(j, k)) return;
     const std::size_t c0 = grid_.index(0, j, k);
-    for (int i = 0; i < nx_; ++i) {
+    for (int i = run_c.lo[0]; i < run_c.hi[0]; ++i) {
       const std::size_t c = c0 + i;
       if (f_.solid[c]) continue;
       const std::size_t fl = face_index(D, i, j, k), fu = fl + m_.face_stride[D];

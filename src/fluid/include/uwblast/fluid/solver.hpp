@@ -158,6 +158,16 @@ class Solver {
                                       const FluidParams& params);
   static Grid local_grid(const Grid& global, const par::IndexBox& stored);
   void make_halos();
+  /// The cells (or the faces normal to d) of grid() that the stencil stages compute: the
+  /// owned ones and kGhost layers (on one rank: all).
+  struct RunBox {
+    int lo[3], hi[3];
+    bool has_row(int j, int k) const { return j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2]; }
+  };
+  RunBox run_cells() const {
+    return {{run_lo_[0], run_lo_[1], run_lo_[2]}, {run_hi_[0], run_hi_[1], run_hi_[2]}};
+  }
+  RunBox run_faces(int d) const;
   void exchange_cells(std::vector<double>& a) const;
   void exchange_faces(std::array<std::vector<double>, 3>& a) const;
   bool solve_pressure(double abs_tol, int& iterations, double& residual);
@@ -252,10 +262,11 @@ class Solver {
   StepInfo info_;
   std::unique_ptr<PressureSolver> psolve_;
   int own_lo_[3] = {0, 0, 0}, own_hi_[3] = {0, 0, 0};  // the owned cells in grid()'s indices
+  int run_lo_[3] = {0, 0, 0}, run_hi_[3] = {0, 0, 0};  // run_cells()
   // Whether grid() ends at the domain's low and high faces (else at a rank's ghosts).
   bool at_lo_[3] = {true, true, true}, at_hi_[3] = {true, true, true};
   mutable double halo_wall_ = 0;  // s in the ghost exchanges of this step
-  struct Halos;  // the cell and face ghost exchanges (none on one rank)
+  struct Halos;                   // the cell and face ghost exchanges (none on one rank)
   std::unique_ptr<Halos> halos_;
 };
 
