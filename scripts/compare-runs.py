@@ -18,7 +18,7 @@ NOT_PHYSICS = {"wall_s", "threads", "mpi_ranks", "warnings", "status", "status_r
                "sphere_steps_per_s", "clump_steps_per_s", "ms_per_step",
                "coupling_s_per_fluid_step", "fluid_s_per_step", "dem_s_per_fluid_step",
                "coupling_ms_per_fluid_step", "fluid_ms_per_fluid_step", "dem_ms_per_fluid_step"}
-NOT_PHYSICS_PREFIX = ("wall_", "cpu_", "loop_", "mpi_")
+NOT_PHYSICS_PREFIX = ("wall_", "cpu_", "loop_", "mpi_", "fluid_ms_per_step_")
 DATA_DIRS = ("series", "snapshots", "vtk", "particles")
 DATA_FILES = ("blocks.csv",)
 

@@ -18,15 +18,20 @@ par::Decomposition Solver::decompose(const par::Comm& comm, const Grid& global,
   if (comm.size() == 1) return par::Decomposition(box, {box});
   // Every fluid cell costs about the same; the cells of the DEM's blocks weigh their work more.
   std::vector<double> work;
-  if (comm.root() && !params.partition_work.empty()) {
+  if (comm.root() && (!params.partition_work.empty() || !params.partition_points.empty())) {
     work.assign(global.cells(), 1.0);
     for (int k = 0; k < global.nz(); ++k)
       for (int j = 0; j < global.ny(); ++j)
         for (int i = 0; i < global.nx(); ++i)
           for (const auto& w : params.partition_work)
             if (w.box.contains(global.center(i, j, k))) work[global.index(i, j, k)] += w.weight;
+    for (const Vec3& x : params.partition_points)
+      work[global.index(global.locate(0, x.x), global.locate(1, x.y), global.locate(2, x.z))] +=
+          params.partition_point_weight;
   }
-  return par::partition(comm, par::Decomposition::on_root(box, comm.size()), work);
+  par::PartitionOptions opt;
+  opt.columns = params.partition_columns;
+  return par::partition(comm, par::Decomposition::on_root(box, comm.size()), work, opt);
 }
 
 Grid Solver::local_grid(const Grid& global, const par::IndexBox& stored) {

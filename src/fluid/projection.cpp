@@ -107,7 +107,9 @@ void Solver::assemble_cells(double dt, const HeatDensity& heat) {
   constexpr int S = PressureSolver::kStencil;
   auto& rhs = f_.work;
   const double g_charge = par_.charge.gamma;
+  const RunBox run = run_cells();  // the owned cells' rows go to hypre
   parallel_for(nx_, ny_, nz_, [&](int i, int j, int k) {
+    if (i < run.lo[0] || i >= run.hi[0] || !run.has_row(j, k)) return;
     const std::size_t c = grid_.index(i, j, k);
     double* a = &f_.coeffs[c * S];
     if (f_.solid[c]) {
@@ -134,7 +136,9 @@ void Solver::subtract_operator_of_pressure() {
   const auto& coeffs = f_.coeffs;
   auto& rhs = f_.work;
   const std::size_t cst[3] = {1, std::size_t(nx_), std::size_t(nx_) * ny_};
+  const RunBox run = run_cells();
   parallel_for(nx_, ny_, nz_, [&](int i, int j, int k) {
+    if (i < run.lo[0] || i >= run.hi[0] || !run.has_row(j, k)) return;
     const std::size_t c = grid_.index(i, j, k);
     const double* a = &coeffs[c * S];
     const auto& p = f_.p;
@@ -166,9 +170,11 @@ void Solver::assemble_faces(double p_top) {
   auto& rhs = f_.work;
   // A face adds to the cells on either side along D: whole lines along D per thread keep each
   // cell's additions in the serial order.
+  const RunBox run = run_faces(D);
   parallel_for_lines<D>(m_.fn[D][0], m_.fn[D][1], m_.fn[D][2], [&](int j, int k) {
-    std::size_t f = face_index(D, 0, j, k);
-    for (int i = 0; i < m_.fn[D][0]; ++i, ++f) {
+    if (!run.has_row(j, k)) return;
+    std::size_t f = face_index(D, run.lo[0], j, k);
+    for (int i = run.lo[0]; i < run.hi[0]; ++i, ++f) {
       const int ijk[3] = {i, j, k};
       const int id = ijk[D];
       const std::size_t cp =

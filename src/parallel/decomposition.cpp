@@ -56,6 +56,7 @@ struct LocalTiles {
   std::vector<unsigned> ids;
   std::vector<float> work;
   std::vector<double> centre;  // 3 per tile, in cell units
+  int dims = 3;                // the coordinates RCB cuts along (2: x and y, columns)
 };
 
 LocalTiles local_tiles(const Tiles& t, const IndexBox& own, const std::vector<double>& work) {
@@ -101,16 +102,16 @@ void obj_list(void* data, int, int, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids, int,
   *ierr = ZOLTAN_OK;
 }
 
-int num_geom(void*, int* ierr) {
+int num_geom(void* data, int* ierr) {
   *ierr = ZOLTAN_OK;
-  return 3;
+  return static_cast<LocalTiles*>(data)->dims;
 }
 
 void geom_multi(void* data, int, int, int n, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR lids, int, double* x,
                 int* ierr) {
   auto& l = *static_cast<LocalTiles*>(data);
   for (int i = 0; i < n; ++i)
-    for (int d = 0; d < 3; ++d) x[3 * i + d] = l.centre[3 * lids[i] + d];
+    for (int d = 0; d < l.dims; ++d) x[l.dims * i + d] = l.centre[3 * lids[i] + d];
   *ierr = ZOLTAN_OK;
 }
 
@@ -172,6 +173,7 @@ Decomposition partition(const Comm& comm, const Decomposition& current,
         "side: run with at most {} ranks (or a finer tile)",
         nr, g.n(0), g.n(1), g.n(2), t.count(), edge, t.count()));
   LocalTiles l = local_tiles(t, current.box(comm.rank()), own_cell_work);
+  l.dims = opt.columns ? 2 : 3;
   // Every rank learns every tile's part, and builds the same boxes from them.
   std::vector<int> mine;
   for (auto [id, part] : rcb_parts(comm, l, nr)) mine.push_back(int(id)), mine.push_back(part);

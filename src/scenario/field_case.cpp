@@ -116,6 +116,9 @@ struct ShotState {
   CoupledDriver& drv;
   FieldRecorder& rec;
   double rest_since = -1;
+  // Wall time of the fluid's phases (momentum, pressure, VOF, other) and of its ghost
+  // exchanges within them (not saved: a cost).
+  double fluid_phase_s[4] = {0, 0, 0, 0}, fluid_halo_s = 0;
   void save(checkpoint::Writer& w) const {
     w.put("settled/position", settled.x);
     w.put("settled/orientation", settled.q);
@@ -150,6 +153,10 @@ void shoot(ShotState& st, const FieldSetup& f, double end_time, Checkpointer& ck
                           [&](checkpoint::Writer& w) { st.save(w); });
     if (stop) break;
     st.drv.step(1e300);
+    const auto& li = st.fluid.last_step();
+    st.fluid_phase_s[0] += li.wall_momentum, st.fluid_phase_s[1] += li.wall_pressure;
+    st.fluid_phase_s[2] += li.wall_vof, st.fluid_phase_s[3] += li.wall_other;
+    st.fluid_halo_s += li.wall_halo;
     st.rec.sample(st.drv, st.dem, st.fluid, false);
     if (st.drv.fluid_steps() % 10 == 0) sanity.check(st.dem);
     int moving = 0;
@@ -203,10 +210,11 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
     dem.set_position(int(i), settled->x[i], settled->q[i]);
   const auto opt = cfddem::coupled_options(c.sub("coupling"));
   fluid::FluidParams fp = fluid_params(f);
-  // Over MPI ranks a cell of the broken zone weighs its blocks' DEM steps (docs/performance.md).
+  // Over MPI ranks a cell weighs its blocks' DEM steps too (docs/performance.md).
   const double steps = std::min(double(opt.dem_steps_per_fluid_step), fp.dt_max / dem.dt());
-  fp.partition_work.push_back(
-      {f.bench.broken_zone(), 3.2 * steps * std::pow(f.fine_cell / f.sizes.x50, 3)});
+  fp.partition_points = dem.position(), fp.partition_point_weight = 3.2 * steps;
+  // Columns: a horizontal cut would give one rank the bench and the other the water over it.
+  fp.partition_columns = true;
   fluid::Solver fluid(build_grid(f), fp, ctx.comm,
                       cfddem::coupling_ghost_layers(opt, dem.equivalent_diameter(), f.fine_cell));
   CoupledDriver drv(dem, fluid, opt);
@@ -242,6 +250,10 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   s["fluid_s_per_step"] = drv.timings().fluid_s / n;
   s["dem_s_per_fluid_step"] = drv.timings().dem_s / n;
   s["coupling_s_per_fluid_step"] = drv.timings().coupling_s / n;
+  const char* phases[4] = {"momentum", "pressure", "vof", "other"};
+  for (int i = 0; i < 4; ++i)
+    s[fmt::format("fluid_ms_per_step_{}", phases[i])] = 1e3 * st.fluid_phase_s[i] / n;
+  if (ctx.comm.size() > 1) s["mpi_fluid_halo_s_per_step"] = st.fluid_halo_s / n;  // within fluid_s
   add_rank_share(s, dem);
   return s;
 }

@@ -92,6 +92,10 @@ struct FluidParams {
     double weight = 0;
   };
   std::vector<WorkBox> partition_work;
+  /// And points (the DEM's blocks) that each add `partition_point_weight` to their cell.
+  std::vector<Vec3> partition_points;
+  double partition_point_weight = 0;
+  bool partition_columns = false;  // over ranks: boxes spanning the grid's height (cuts in x, y)
   ChargeBurn charge_burn;        // burn of the charge gas (none by default)
   bool hydrostatic_init = true;  // start from hydrostatic pressure (else uniform outlet pressure)
   double cfl = 0.4;              // convective Courant number (split VOF needs < 0.5)

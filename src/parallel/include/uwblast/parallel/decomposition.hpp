@@ -33,6 +33,7 @@ struct PartitionOptions {
   int tile = 0;   // edge of the cubic tiles the cuts run between, in cells; 0: from the grid size
   int parts = 0;  // boxes to cut; 0: one per rank of the communicator (a run's decomposition);
                   // more: a plan for a larger machine (docs/performance.md's halo sizes)
+  bool columns = false;  // cut along x and y only: every box spans the grid's height
 };
 
 /// A new decomposition of `current.global()` into one box per rank of `comm` (or
