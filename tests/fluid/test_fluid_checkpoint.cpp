@@ -86,7 +86,9 @@ void expect_restarts_exactly(bool delayed) {
   // The burn and the pressure hierarchy's rebuilds (every 20 solves) fall between the stops.
   for (int k : {0, 1, 7, 20, 33}) {
     SCOPED_TRACE("stopped after step " + std::to_string(k));
-    const fs::path file = scratch("restart_" + std::to_string(k));
+    // Its own folder: the two restart tests run side by side under ctest -j.
+    const fs::path file =
+        scratch(std::string(delayed ? "delayed_" : "plain_") + "restart_" + std::to_string(k));
     {
       auto first = make_tank(8, delayed);
       for (int s = 0; s < k; ++s) first->step(1.0);
