@@ -8,6 +8,7 @@ uwb=$1 src=$2 out=$3
 rm -rf "$out"
 "$uwb" -q run "$src/tests/data/field_small.toml" --out "$out" --threads 1 > /dev/null
 for f in summary.json report.html blocks.csv pile_profile.csv series/field.csv vtk/blocks.pvd \
+  figures/pile_profile.png figures/blocks_side.png figures/blocks_plan.png \
   vtk/fluid.pvd; do
   [ -s "$out/$f" ] || { echo "missing output $f"; exit 1; }
 done

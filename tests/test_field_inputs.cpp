@@ -141,7 +141,7 @@ TEST(FieldBench, HolesRockAndWaterFromTheDesign) {
   const double R = fld::cole_bubble(b.explosive->tnt_equivalent(1.0), 9.5 - 0.204).max_radius;
   EXPECT_NEAR(b.bubble_radius(), R, 1e-3);
   const uwb::Box d = b.domain(), z = b.broken_zone();
-  EXPECT_NEAR(d.hi.x - b.x_face(), 3 * b.bubble_radius(), 1e-12);  // water ahead of the face
+  EXPECT_NEAR(d.hi.x - b.x_face(), 6 * b.bubble_radius(), 1e-12);  // water ahead of the face
   EXPECT_NEAR(d.hi.z, 1.5 + 8.0 + 1.0, 1e-12);                     // bench, water, air
   EXPECT_NEAR(z.size().x, 2.0, 1e-12);                             // twice the burden
   EXPECT_NEAR(b.hole(0).x, b.x_face() - 1.0, 1e-12);               // a burden behind the face

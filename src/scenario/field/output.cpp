@@ -173,6 +173,8 @@ void FieldRecorder::figures() const {
                "pile height (m)",
                "Muck pile profile",
                fig / "pile_profile.png"});
+  // The fragments before and after, side and plan views (from blocks.csv).
+  analysis::run_plot_script("field_figures.py", {dir_.string()});
 }
 
 nlohmann::json FieldRecorder::finish(const cfddem::CoupledDriver& drv, const dem::System& dem,

@@ -23,9 +23,11 @@ void bench_keys(config::Section& root) {
       .doc("The broken zone from the face back (0: twice the burden, the holes at its middle).");
   b.real("row_length", "m").def(5.0).gt(0).doc("Length of the broken row along y.");
   b.real("front_margin", "-")
-      .def(3.0)
+      .def(6.0)
       .gt(0)
-      .doc("Water ahead of the face, in Cole bubble radii of one charge.");
+      .doc(
+          "Water ahead of the face, in Cole bubble radii of one charge (at 3 the default bench's "
+          "blocks reached the domain's end, 3.3 m ahead; docs/validation.md).");
   b.real("side_margin", "-")
       .def(1.5)
       .gt(0)

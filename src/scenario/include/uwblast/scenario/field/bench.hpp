@@ -28,7 +28,7 @@ struct FieldBench {
   double region_radius = 0.3;    // m: the energy-equivalent gas region around each charge
   const Explosive* explosive = nullptr;
   // Water around the bench, in Cole bubble radii of one charge (R_max).
-  double front_margin = 3.0, side_margin = 1.5;
+  double front_margin = 6.0, side_margin = 1.5;
   double back_margin = 0.5;  // m of rock kept behind the broken zone
   double air_gap = 1.0;      // m of air over the water
 
