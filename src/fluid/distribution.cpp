@@ -3,10 +3,12 @@
 // owned cells. On one rank the part is the whole grid and nothing is exchanged.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "halos.hpp"
 #include "uwblast/core/error.hpp"
+#include "uwblast/core/log.hpp"
 
 namespace uwb::fluid {
 
@@ -16,22 +18,55 @@ par::Decomposition Solver::decompose(const par::Comm& comm, const Grid& global,
                                      const FluidParams& params) {
   const auto box = par::IndexBox::of_size(global.nx(), global.ny(), global.nz());
   if (comm.size() == 1) return par::Decomposition(box, {box});
-  // Every fluid cell costs about the same; the cells of the DEM's blocks weigh their work more.
+  // Every fluid cell costs about the same; the cells of the DEM's blocks weigh their work more,
+  // added to the cell's own (one criterion) or as a second criterion (by phase).
+  const int nc = params.partition_by_phase ? 2 : 1, added = nc - 1;
   std::vector<double> work;
   if (comm.root() && (!params.partition_work.empty() || !params.partition_points.empty())) {
-    work.assign(global.cells(), 1.0);
+    work.assign(global.cells() * nc, 0.0);
+    for (std::size_t c = 0; c < global.cells(); ++c) work[c * nc] = 1.0;
     for (int k = 0; k < global.nz(); ++k)
       for (int j = 0; j < global.ny(); ++j)
         for (int i = 0; i < global.nx(); ++i)
           for (const auto& w : params.partition_work)
-            if (w.box.contains(global.center(i, j, k))) work[global.index(i, j, k)] += w.weight;
+            if (w.box.contains(global.center(i, j, k)))
+              work[global.index(i, j, k) * nc + added] += w.weight;
     for (const Vec3& x : params.partition_points)
-      work[global.index(global.locate(0, x.x), global.locate(1, x.y), global.locate(2, x.z))] +=
-          params.partition_point_weight;
+      work[global.index(global.locate(0, x.x), global.locate(1, x.y), global.locate(2, x.z)) * nc +
+           added] += params.partition_point_weight;
   }
   par::PartitionOptions opt;
   opt.columns = params.partition_columns;
-  return par::partition(comm, par::Decomposition::on_root(box, comm.size()), work, opt);
+  opt.criteria = nc;
+  par::Decomposition d =
+      par::partition(comm, par::Decomposition::on_root(box, comm.size()), work, opt);
+  if (comm.root() && !work.empty()) log_balance(d, work, nc);
+  return d;
+}
+
+// Each criterion's largest share over the mean: what the slowest rank costs in each phase.
+void Solver::log_balance(const par::Decomposition& d, const std::vector<double>& work, int nc) {
+  const par::IndexBox& g = d.global();
+  std::vector<double> cells(d.ranks(), 0), added(d.ranks(), 0);
+  double total_cells = 0, total_added = 0;
+  for (int r = 0; r < d.ranks(); ++r) {
+    const par::IndexBox& b = d.box(r);
+    for (int k = b.lo[2]; k < b.hi[2]; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j)
+        for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+          const std::size_t c = g.offset(i, j, k) * nc;
+          cells[r] += 1, added[r] += nc == 2 ? work[c + 1] : work[c] - 1.0;
+        }
+    total_cells += cells[r], total_added += added[r];
+  }
+  const double n = d.ranks();
+  const double ci = *std::max_element(cells.begin(), cells.end()) / (total_cells / n);
+  const double ai =
+      total_added > 0 ? *std::max_element(added.begin(), added.end()) / (total_added / n) : 1;
+  log::info(
+      "fluid: {} boxes ({}); the largest has {:.3f} x the mean cells, {:.3f} x the mean "
+      "block work",
+      d.ranks(), nc == 2 ? "cells and blocks balanced each" : "balanced by their sum", ci, ai);
 }
 
 Grid Solver::local_grid(const Grid& global, const par::IndexBox& stored) {

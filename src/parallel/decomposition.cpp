@@ -54,17 +54,20 @@ struct Tiles {
 // The tiles of this rank's box with their work, for Zoltan's callbacks.
 struct LocalTiles {
   std::vector<unsigned> ids;
-  std::vector<float> work;
+  std::vector<float> work;     // `criteria` per tile
   std::vector<double> centre;  // 3 per tile, in cell units
   int dims = 3;                // the coordinates RCB cuts along (2: x and y, columns)
+  int criteria = 1;            // weights per tile
 };
 
-LocalTiles local_tiles(const Tiles& t, const IndexBox& own, const std::vector<double>& work) {
+LocalTiles local_tiles(const Tiles& t, const IndexBox& own, const std::vector<double>& work,
+                       int criteria) {
   LocalTiles l;
+  l.criteria = criteria;
   if (own.empty()) return l;
-  if (!work.empty() && work.size() != own.cells())
-    throw Error(
-        fmt::format("partition: {} cell weights for a box of {} cells", work.size(), own.cells()));
+  if (!work.empty() && work.size() != own.cells() * criteria)
+    throw Error(fmt::format("partition: {} cell weights for a box of {} cells and {} criteria",
+                            work.size(), own.cells(), criteria));
   std::array<int, 3> lo{}, hi{};
   for (int d = 0; d < 3; ++d) {
     if ((own.lo[d] - t.grid.lo[d]) % t.edge != 0 ||
@@ -78,13 +81,14 @@ LocalTiles local_tiles(const Tiles& t, const IndexBox& own, const std::vector<do
     for (int b = lo[1]; b < hi[1]; ++b)
       for (int a = lo[0]; a < hi[0]; ++a) {
         const IndexBox cb = t.cells(a, b, c);
-        double w = 0;
+        std::vector<double> w(criteria, 0.0);
         for (int k = cb.lo[2]; k < cb.hi[2]; ++k)
           for (int j = cb.lo[1]; j < cb.hi[1]; ++j)
             for (int i = cb.lo[0]; i < cb.hi[0]; ++i)
-              w += work.empty() ? 1.0 : work[own.offset(i, j, k)];
+              for (int q = 0; q < criteria; ++q)
+                w[q] += work.empty() ? 1.0 : work[own.offset(i, j, k) * criteria + q];
         l.ids.push_back(t.id(a, b, c));
-        l.work.push_back(float(w));
+        for (double v : w) l.work.push_back(float(v));
         for (int d = 0; d < 3; ++d) l.centre.push_back(0.5 * (cb.lo[d] + cb.hi[d]));
       }
   return l;
@@ -98,7 +102,8 @@ int num_obj(void* data, int* ierr) {
 void obj_list(void* data, int, int, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids, int, float* w,
               int* ierr) {
   auto& l = *static_cast<LocalTiles*>(data);
-  for (std::size_t i = 0; i < l.ids.size(); ++i) gids[i] = l.ids[i], lids[i] = i, w[i] = l.work[i];
+  for (std::size_t i = 0; i < l.ids.size(); ++i) gids[i] = l.ids[i], lids[i] = i;
+  std::copy(l.work.begin(), l.work.end(), w);
   *ierr = ZOLTAN_OK;
 }
 
@@ -124,12 +129,15 @@ std::vector<std::pair<unsigned, int>> rcb_parts(const Comm& comm, LocalTiles& l,
     initialised = true;
   }
   Zoltan_Struct* zz = Zoltan_Create(comm.raw());
-  const std::string parts = std::to_string(nparts);
+  const std::string parts = std::to_string(nparts), criteria = std::to_string(l.criteria);
+  // Several criteria (phases that wait for each other): each cut minimises the worst one's
+  // imbalance (the max norm), trying every direction.
   for (auto [k, v] : {std::pair{"DEBUG_LEVEL", "0"},
                       {"LB_METHOD", "RCB"},
                       {"NUM_GID_ENTRIES", "1"},
                       {"NUM_LID_ENTRIES", "1"},
-                      {"OBJ_WEIGHT_DIM", "1"},
+                      {"OBJ_WEIGHT_DIM", criteria.c_str()},
+                      {"RCB_MULTICRITERIA_NORM", "3"},
                       {"RETURN_LISTS", "PARTS"},
                       {"RCB_RECTILINEAR_BLOCKS", "1"},
                       {"AVERAGE_CUTS", "1"},
@@ -172,7 +180,8 @@ Decomposition partition(const Comm& comm, const Decomposition& current,
         "{} ranks cannot share a grid of {} x {} x {} cells cut into {} tiles of {} cells a "
         "side: run with at most {} ranks (or a finer tile)",
         nr, g.n(0), g.n(1), g.n(2), t.count(), edge, t.count()));
-  LocalTiles l = local_tiles(t, current.box(comm.rank()), own_cell_work);
+  if (opt.criteria < 1) throw Error("partition: at least one criterion");
+  LocalTiles l = local_tiles(t, current.box(comm.rank()), own_cell_work, opt.criteria);
   l.dims = opt.columns ? 2 : 3;
   // Every rank learns every tile's part, and builds the same boxes from them.
   std::vector<int> mine;

@@ -113,6 +113,17 @@ FaceHalo::FaceHalo(const Comm& comm, const Decomposition& d, int ghost, int axis
     : stored_(stored_faces(d, ghost, axis)[comm.rank()]),
       transfer_(comm, owned_faces(d, axis), stored_faces(d, ghost, axis)) {}
 
+Regrid::Regrid(const Comm& comm, const Decomposition& from, const Decomposition& to, int ghost)
+    : from_(grown_boxes(from, ghost)[comm.rank()]),
+      to_(grown_boxes(to, ghost)[comm.rank()]),
+      cells_(comm, from.boxes(), grown_boxes(to, ghost)) {
+  for (int a = 0; a < 3; ++a) {
+    faces_from_[a] = stored_faces(from, ghost, a)[comm.rank()];
+    faces_to_[a] = stored_faces(to, ghost, a)[comm.rank()];
+    faces_.emplace_back(comm, owned_faces(from, a), stored_faces(to, ghost, a));
+  }
+}
+
 Halo::Halo(const Comm& comm, const Decomposition& d, int ghost)
     : owned_(d.box(comm.rank())),
       stored_(owned_.empty() ? owned_ : owned_.grown(ghost, d.global())),

@@ -215,6 +215,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   fp.partition_points = dem.position(), fp.partition_point_weight = 3.2 * steps;
   // Columns: a horizontal cut would give one rank the bench and the other the water over it.
   fp.partition_columns = true;
+  fp.partition_by_phase = c.str("fluid.partition") == "by_phase";
   fluid::Solver fluid(build_grid(f), fp, ctx.comm,
                       cfddem::coupling_ghost_layers(opt, dem.equivalent_diameter(), f.fine_cell));
   CoupledDriver drv(dem, fluid, opt);

@@ -41,17 +41,33 @@ double rel(double a, double b, double scale) {
 
 }  // namespace
 
-static void compare_with_whole_grid(int ghost_layers) {
+// Boxes cut for work piled at low x: another decomposition than the solver's.
+static par::Decomposition skewed(const par::Comm& world, const par::Decomposition& now) {
+  const par::IndexBox& own = now.box(world.rank());
+  std::vector<double> work;
+  for (int k = own.lo[2]; k < own.hi[2]; ++k)
+    for (int j = own.lo[1]; j < own.hi[1]; ++j)
+      for (int i = own.lo[0]; i < own.hi[0]; ++i) work.push_back(i < 8 ? 20.0 : 1.0);
+  return par::partition(world, now, work);
+}
+
+static void compare_with_whole_grid(int ghost_layers, bool repartition = false) {
   const par::Comm world = par::Comm::world();
   fluid::Solver dist(grid(), tank(), world, ghost_layers), whole(grid(), tank(), par::Comm::self());
   ASSERT_EQ(dist.ghost_layers(), ghost_layers);
-  const auto& own = dist.owned_box();
-  ASSERT_FALSE(own.empty());
-  EXPECT_EQ(world.size() > 1, dist.grid().cells() > own.cells());  // ghosts when split
+  ASSERT_FALSE(dist.owned_box().empty());
+  EXPECT_EQ(world.size() > 1, dist.grid().cells() > dist.owned_box().cells());  // ghosts if split
   for (int n = 0; n < 40; ++n) {
+    if (repartition && n == 20) {
+      const par::Decomposition next = skewed(world, dist.decomposition());
+      EXPECT_EQ(world.size() > 1, next.boxes() != dist.decomposition().boxes());
+      dist.repartition(next);
+      ASSERT_TRUE(dist.decomposition().boxes() == next.boxes());
+    }
     const double dt = dist.step(1.0), dt_whole = whole.step(1.0);
     ASSERT_LE(rel(dt, dt_whole, 0), 1e-9) << "step " << n;
   }
+  const auto& own = dist.owned_box();
   const auto& lo = dist.stored_box().lo;
   const Grid& g = dist.grid();
   double worst_p = 0, worst_a = 0, worst_tag = 0, worst_u = 0;
@@ -88,4 +104,10 @@ TEST(FluidSolverRanks, OwnedCellsEqualTheWholeGridSolve) {
 // The coupling asks for more ghost layers (its kernel's reach): the same answer.
 TEST(FluidSolverRanks, FourGhostLayersGiveTheSameAnswer) {
   compare_with_whole_grid(4);
+}
+
+// Half way the boxes are cut again for other work (the blocks have moved) and the state moves
+// to them: the same answer as if nothing had moved.
+TEST(FluidSolverRanks, ARepartitionHalfWayGivesTheSameAnswer) {
+  compare_with_whole_grid(4, true);
 }

@@ -92,6 +92,41 @@ TEST(Partition, FollowsThePileWhenItMoves) {
   EXPECT_LT(imbalance(c, sum(work_of(again.box(c.rank()), +moved))), 1.1);
 }
 
+// Two criteria, balanced each: the cells (the fluid's stages) and the blocks (the DEM's steps),
+// which wait for each other. A bench along y at low x: cut by the sum of the two, the rank of
+// the bench gets few cells; cut by each, the cuts go across the bench (in y) and share both.
+TEST(Partition, BalancesEachCriterionOnItsOwn) {
+  const Comm c = Comm::world();
+  if (c.size() < 2) GTEST_SKIP() << "needs 2 ranks";
+  const IndexBox g = IndexBox::of_size(48, 24, 20);
+  auto blocks = [](int i, int, int k) { return i < 16 && k < 8 ? 19.0 : 0.0; };
+  std::vector<double> sum_of_both, each;
+  if (c.root())
+    for (int k = 0; k < 20; ++k)
+      for (int j = 0; j < 24; ++j)
+        for (int i = 0; i < 48; ++i)
+          sum_of_both.push_back(1 + blocks(i, j, k)), each.push_back(1),
+              each.push_back(blocks(i, j, k));
+  PartitionOptions two;
+  two.criteria = 2;
+  const Decomposition s = partition(c, Decomposition::on_root(g, c.size()), sum_of_both);
+  const Decomposition e = partition(c, Decomposition::on_root(g, c.size()), each, two);
+  expect_tiles_the_grid(e);
+  auto shares = [&](const Decomposition& d) {
+    const IndexBox& b = d.box(c.rank());
+    double n = 0;
+    for (int k = b.lo[2]; k < b.hi[2]; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j)
+        for (int i = b.lo[0]; i < b.hi[0]; ++i) n += blocks(i, j, k);
+    return std::pair{imbalance(c, double(b.cells())), imbalance(c, n)};
+  };
+  const auto [s_cells, s_blocks] = shares(s);
+  const auto [e_cells, e_blocks] = shares(e);
+  EXPECT_LT(e_cells, 1.1);
+  EXPECT_LT(e_blocks, 1.1);
+  EXPECT_GT(std::max(s_cells, s_blocks), 1.3) << s_cells << " " << s_blocks;
+}
+
 TEST(Partition, TooManyRanksSaySo) {
   const Comm c = Comm::world();
   if (c.size() < 2) GTEST_SKIP() << "needs 2 ranks";

@@ -124,6 +124,12 @@ void solver_keys(config::Section& root) {
           "Cell size over the bench and the bubbles' reach (about the median fragment: the "
           "volume-averaged coupling needs cells no smaller than the blocks, as the study's).");
   f.real("cell", "m").def(0.4).gt(0).doc("Cell size elsewhere.");
+  f.string("partition")
+      .def(std::string("by_phase"))
+      .one_of({"by_phase", "by_sum"})
+      .doc(
+          "Over MPI ranks: the cuts balance the cells and the blocks' work each on its own "
+          "(by_phase: the fluid's stages and the DEM's steps wait for each other), or their sum.");
   // The step cap scaled from the study's 5e-5 s by the bubble period (Cole: 0.16 s for 1 kg of
   // emulsion at 9 m against the tank's 25 ms).
   fluid::declare_fluid_keys(f, 3e-4);

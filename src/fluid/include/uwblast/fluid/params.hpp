@@ -96,6 +96,9 @@ struct FluidParams {
   std::vector<Vec3> partition_points;
   double partition_point_weight = 0;
   bool partition_columns = false;  // over ranks: boxes spanning the grid's height (cuts in x, y)
+  /// Balance the cells and the added work (the blocks) each on its own, not their sum: the
+  /// fluid's stages and the DEM's steps wait for each other, so each must be balanced.
+  bool partition_by_phase = false;
   ChargeBurn charge_burn;        // burn of the charge gas (none by default)
   bool hydrostatic_init = true;  // start from hydrostatic pressure (else uniform outlet pressure)
   double cfl = 0.4;              // convective Courant number (split VOF needs < 0.5)

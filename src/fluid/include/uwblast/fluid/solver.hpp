@@ -85,6 +85,14 @@ class Solver {
   /// (eps, deps_dt, S, K) need only their owned cells written: step() fills their ghosts.
   void exchange(std::vector<double>& cell_values) const { exchange_cells(cell_values); }
 
+  /// Over ranks: the grid cut again with the DEM's blocks at `points` (weighed as
+  /// FluidParams::partition_points), and the state moved to the new boxes (repartition.cpp).
+  /// Returns whether the boxes changed. Collective; nothing on one rank. Every array of grid()'s
+  /// part changes size: a caller's own (the coupling's) must move with Regrid(old, new, ghosts).
+  bool repartition(const std::vector<Vec3>& points);
+  /// Onto the given boxes (a checkpoint's, a test's).
+  void repartition(par::Decomposition next);
+
   // ---- cell-centred read access (index Grid::index(i, j, k)) ----
   std::vector<Vec3> velocity() const;  // interstitial velocity, face averages, m/s
   Vec3 velocity(std::size_t cell) const;
@@ -156,6 +164,7 @@ class Solver {
   // The distribution (distribution.cpp).
   static par::Decomposition decompose(const par::Comm& comm, const Grid& global,
                                       const FluidParams& params);
+  static void log_balance(const par::Decomposition& d, const std::vector<double>& work, int nc);
   static Grid local_grid(const Grid& global, const par::IndexBox& stored);
   void make_halos();
   /// The cells (or the faces normal to d) of grid() that the stencil stages compute: the

@@ -34,11 +34,14 @@ struct PartitionOptions {
   int parts = 0;  // boxes to cut; 0: one per rank of the communicator (a run's decomposition);
                   // more: a plan for a larger machine (docs/performance.md's halo sizes)
   bool columns = false;  // cut along x and y only: every box spans the grid's height
+  int criteria = 1;      // weights per cell, balanced each on its own (the phases of a step that
+                         // wait for each other: the fluid's cells, the DEM's blocks)
 };
 
 /// A new decomposition of `current.global()` into one box per rank of `comm` (or
 /// `options.parts` boxes) with about equal work. Every rank passes the work of the cells it owns in
-/// `current` (its box, x fastest; an empty vector: one unit per cell). Collective. A rank count
+/// `current` (its box, x fastest, `options.criteria` values a cell; an empty vector: one unit per
+/// cell). Collective. A rank count
 /// above the tile count, or a weight distribution that leaves a rank no tile, is an Error that says
 /// so.
 Decomposition partition(const Comm& comm, const Decomposition& current,

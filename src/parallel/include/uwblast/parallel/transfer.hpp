@@ -4,6 +4,7 @@
 // (p, q), the cells that p is the source of and q needs: a halo exchange is the transfer from
 // the owned boxes to the owned boxes grown by the ghost layers; a rebalance, from the old owned
 // boxes to the new ones.
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -77,6 +78,33 @@ class FaceHalo {
  private:
   IndexBox stored_;
   BoxTransfer transfer_;
+};
+
+/// The moves of a re-partition for arrays stored as a Halo / FaceHalo stores them (each rank's
+/// box grown by `ghost`): the cells (or the faces normal to an axis) of this rank's stored part
+/// in `from` become those of its stored part in `to`, the ghosts included, each from its owner in
+/// `from`. Collective.
+class Regrid {
+ public:
+  Regrid(const Comm& comm, const Decomposition& from, const Decomposition& to, int ghost);
+  template <class T>
+  std::vector<T> cells(const std::vector<T>& a, int ncomp = 1) const {
+    std::vector<T> b(to_.cells() * ncomp);
+    cells_.run(a, from_, b, to_, ncomp);
+    return b;
+  }
+  template <class T>
+  std::vector<T> faces(int axis, const std::vector<T>& a) const {
+    std::vector<T> b(faces_to_[axis].cells());
+    faces_[axis].run(a, faces_from_[axis], b, faces_to_[axis]);
+    return b;
+  }
+
+ private:
+  IndexBox from_, to_;
+  BoxTransfer cells_;
+  std::array<IndexBox, 3> faces_from_, faces_to_;
+  std::vector<BoxTransfer> faces_;
 };
 
 /// Moves a field from one decomposition to another (after a re-partition): `a` over this rank's
