@@ -19,6 +19,16 @@ config::Section& declare_coupling_section(config::Section& root) {
       .def(0.5)
       .gt(0)
       .doc("Warn when the coupling interval exceeds this x the block response time m/beta.");
+  c.real("rebalance_above", "-")
+      .def(1.15)
+      .ge(0)
+      .doc(
+          "Over MPI ranks: cut the fluid's boxes again (and the DEM's regions with them) when the "
+          "rank with the most blocks holds more than this x the mean (0: never).");
+  c.integer("rebalance_interval")
+      .def(100LL)
+      .ge(1)
+      .doc("Over MPI ranks: fluid steps between two looks at the blocks' balance.");
   c.boolean("volume_averaged")
       .def(true)
       .doc("The blocks' fluid fraction enters the fluid equations.");
@@ -32,6 +42,8 @@ CoupledOptions coupled_options(const config::Table& c) {
   o.hold = coupling::hold_mode(c.str("hold"));
   o.max_interval_ratio = c.real("interval_warn_ratio");
   o.volume_averaged = c.boolean("volume_averaged");
+  o.rebalance_above = c.real("rebalance_above");
+  o.rebalance_interval = static_cast<int>(c.integer("rebalance_interval"));
   return o;
 }
 

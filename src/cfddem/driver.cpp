@@ -122,6 +122,7 @@ void CoupledDriver::catch_up_dem() {
 
 double CoupledDriver::step(double dt_cap) {
   auto t0 = Clock::now();
+  maybe_rebalance();
   exchange();
   timings_.coupling_s += since(t0);
 
@@ -163,11 +164,13 @@ void CoupledDriver::save(checkpoint::Writer& w, const std::string& prefix) const
   w.put(prefix + "/first", static_cast<long long>(first_));
   w.put(prefix + "/warned", static_cast<long long>(warned_));
   w.put(prefix + "/fluid_steps", fluid_steps_);
+  w.put(prefix + "/rebalances", rebalances_);
   w.put(prefix + "/dem_steps_per_fluid_step",
         static_cast<long long>(opt_.dem_steps_per_fluid_step));
 }
 
 void CoupledDriver::load(const checkpoint::Reader& r, const std::string& prefix) {
+  follow_fluid_boxes();
   coupler_.load(r, prefix + "/coupler");
   held_.load(r, prefix + "/held");
   r.get(prefix + "/applied_force", applied_);
@@ -176,6 +179,7 @@ void CoupledDriver::load(const checkpoint::Reader& r, const std::string& prefix)
   first_ = r.integer(prefix + "/first") != 0;
   warned_ = r.integer(prefix + "/warned") != 0;
   fluid_steps_ = r.integer(prefix + "/fluid_steps");
+  rebalances_ = r.has(prefix + "/rebalances") ? r.integer(prefix + "/rebalances") : 0;
   set_dem_steps_per_fluid_step(int(r.integer(prefix + "/dem_steps_per_fluid_step")));
 }
 

@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "uwblast/core/log.hpp"
+#include "uwblast/dem/rank_regions.hpp"
+#include "uwblast/parallel/transfer.hpp"
 
 namespace uwb::cfddem {
 
@@ -27,7 +29,7 @@ void CoupledDriver::split_dem() {
   dem_->distribute(fluid_->comm(), dem::regions_of(fluid_->global_grid(), fluid_->decomposition()));
 }
 
-void CoupledDriver::set_part() {
+coupling::GridPart CoupledDriver::part() const {
   const fluid::Solver& f = *fluid_;
   coupling::GridPart part;
   const auto &own = f.owned_box(), &st = f.stored_box();
@@ -37,7 +39,55 @@ void CoupledDriver::set_part() {
     part.at_lo[a] = st.lo[a] == 0, part.at_hi[a] = st.hi[a] == g.n(a);
   }
   part.exchange = [fl = fluid_](std::vector<double>& a) { fl->exchange(a); };
-  coupler_.set_part(std::move(part));
+  return part;
+}
+
+void CoupledDriver::set_part() {
+  coupler_.set_part(part());
+  part_boxes_ = fluid_->decomposition().boxes();
+}
+
+bool CoupledDriver::rebalance() {
+  if (ranks_ == 1 || !dem_->distributed()) return false;
+  par::Decomposition next = fluid_->partition_for(dem_->position());
+  if (next.boxes() == fluid_->decomposition().boxes()) return false;
+  repartition(std::move(next));
+  return true;
+}
+
+void CoupledDriver::repartition(par::Decomposition next) {
+  if (ranks_ == 1) return;
+  const par::Regrid move(fluid_->comm(), fluid_->decomposition(), next, fluid_->ghost_layers());
+  fluid_->repartition(next);
+  coupler_.regrid(fluid_->grid(), fluid_->solid(), part(),
+                  [&](const std::vector<double>& a) { return move.cells(a); });
+  part_boxes_ = next.boxes();
+  // The DEM takes its regions at its next step (every block's state is on every rank).
+  if (dem_->distributed()) dem_->set_regions(dem::regions_of(fluid_->global_grid(), next));
+  ++rebalances_;
+}
+
+void CoupledDriver::maybe_rebalance() {
+  if (ranks_ == 1 || !dem_->distributed() || !(opt_.rebalance_above > 0) ||
+      fluid_steps_ % opt_.rebalance_interval != 0 || first_)
+    return;
+  const dem::System::RankShare r = dem_->rank_share();
+  const double mean = double(dem_->num_clumps()) / ranks_;
+  if (double(r.owned_max) > opt_.rebalance_above * mean && rebalance())
+    log::info(
+        "coupled: t = {:.4g} s: the fluid's boxes cut again (the most blocks on one rank "
+        "were {} of a mean {:.0f})",
+        fluid_->time(), r.owned_max, mean);
+}
+
+// A resumed run on the boxes its checkpoint holds: the coupler's part on them (its cell arrays
+// come from the checkpoint next).
+void CoupledDriver::follow_fluid_boxes() {
+  if (ranks_ == 1 || part_boxes_ == fluid_->decomposition().boxes()) return;
+  const std::size_t n = fluid_->grid().cells();
+  coupler_.regrid(fluid_->grid(), fluid_->solid(), part(),
+                  [n](const std::vector<double>&) { return std::vector<double>(n, 0.0); });
+  part_boxes_ = fluid_->decomposition().boxes();
 }
 
 namespace {

@@ -7,9 +7,9 @@
 #include <random>
 
 #include "prescribed.hpp"
-#include "verification_cases.hpp"
 #include "uwblast/core/log.hpp"
 #include "uwblast/coupling/coupler.hpp"
+#include "verification_cases.hpp"
 
 namespace uwb::cfddem {
 

@@ -33,16 +33,34 @@ Coupler::Coupler(const uwb::Grid& grid, std::vector<std::uint8_t> solid, Couplin
   lift_ = lift_models().make(opt_.forces.lift);
   torque_ = torque_models().make(opt_.forces.torque);
   kernel_ = fraction_kernels().make(opt_.kernel.shape);
+  set_geometry();
   const std::size_t n = grid.cells();
-  inv_volume_.resize(n), centre_.resize(n);
-  parallel_for(grid.nx(), grid.ny(), grid.nz(), [&](int i, int j, int k) {
-    const std::size_t c = grid.index(i, j, k);
-    inv_volume_[c] = 1.0 / grid.volume(i, j, k);
-    centre_[c] = grid.center(i, j, k);
-  });
   solid_volume_.assign(n, 0.0), eps_.assign(n, 1.0), eps_prev_.assign(n, 1.0),
       deps_dt_.assign(n, 0.0);
   sx_.assign(n, 0.0), sy_.assign(n, 0.0), sz_.assign(n, 0.0), k_.assign(n, 0.0);
+}
+
+void Coupler::set_geometry() {
+  const uwb::Grid& g = *grid_;
+  inv_volume_.resize(g.cells()), centre_.resize(g.cells());
+  parallel_for(g.nx(), g.ny(), g.nz(), [&](int i, int j, int k) {
+    const std::size_t c = g.index(i, j, k);
+    inv_volume_[c] = 1.0 / g.volume(i, j, k);
+    centre_[c] = g.center(i, j, k);
+  });
+}
+
+void Coupler::regrid(const uwb::Grid& grid, std::vector<std::uint8_t> solid, GridPart part,
+                     const CellMove& move) {
+  if (!solid.empty() && solid.size() != grid.cells())
+    throw Error(
+        fmt::format("coupling: solid mask has {} cells, the grid {}", solid.size(), grid.cells()));
+  grid_ = &grid, solid_ = std::move(solid);
+  set_geometry();
+  for (auto* v : {&solid_volume_, &eps_, &eps_prev_, &deps_dt_, &sx_, &sy_, &sz_, &k_})
+    *v = move(*v);
+  stencils_ = Stencils{};  // cells of the old part: the next update_fraction lists them again
+  install_part(std::move(part));
 }
 
 void Coupler::update_fraction(const ParticleView& p, double dt) {

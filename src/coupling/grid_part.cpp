@@ -10,6 +10,10 @@ namespace uwb::coupling {
 
 void Coupler::set_part(GridPart part) {
   if (has_fraction_) throw Error("coupling: the grid part is set before the first exchange");
+  install_part(std::move(part));
+}
+
+void Coupler::install_part(GridPart part) {
   for (int a = 0; a < 3; ++a)
     if (!(0 <= part.own_lo[a] && part.own_lo[a] < part.own_hi[a] && part.own_hi[a] <= grid_->n(a)))
       throw Error(fmt::format("coupling: owned cells [{}, {}) along axis {} of a part of {} cells",

@@ -70,10 +70,26 @@ void Solver::save(checkpoint::Writer& w, const std::string& prefix) const {
   w.put(at + "pressure_solver/iterations_after_setup", ps.iter_after_setup);
   w.put(at + "pressure_solver/has_hierarchy", static_cast<long long>(!ps.coeffs.empty()));
   w.put(at + "pressure_solver/setup_coefficients", ps.coeffs);
+  std::vector<std::int32_t> boxes;  // the ranks' boxes: a run re-partitions as its blocks move
+  for (const auto& b : decomp_.boxes())
+    for (int d = 0; d < 3; ++d) boxes.push_back(b.lo[d]), boxes.push_back(b.hi[d]);
+  w.put(at + "boxes", boxes);
 }
 
 void Solver::load(const checkpoint::Reader& r, const std::string& prefix) {
   const std::string at = prefix + "/";
+  if (r.has(at + "boxes") && comm_.size() > 1) {  // onto the boxes the run had then
+    std::vector<std::int32_t> v;
+    r.get(at + "boxes", v);
+    if (v.size() != std::size_t(6 * comm_.size()))
+      throw Error(fmt::format("checkpoint: '{}' holds the boxes of {} ranks, this run has {}",
+                              r.path().string(), v.size() / 6, comm_.size()));
+    std::vector<par::IndexBox> boxes(comm_.size());
+    for (int q = 0; q < comm_.size(); ++q)
+      for (int d = 0; d < 3; ++d)
+        boxes[q].lo[d] = v[6 * q + 2 * d], boxes[q].hi[d] = v[6 * q + 2 * d + 1];
+    if (boxes != decomp_.boxes()) repartition(par::Decomposition(decomp_.global(), boxes));
+  }
   // The fixed geometry first: a checkpoint of another case is refused before anything changes.
   auto same = [&](const std::string& name, const std::vector<std::uint8_t>& mine) {
     std::vector<std::uint8_t> saved = mine;

@@ -11,14 +11,11 @@
 
 namespace uwb::fluid {
 
-bool Solver::repartition(const std::vector<Vec3>& points) {
-  if (comm_.size() == 1) return false;
+par::Decomposition Solver::partition_for(const std::vector<Vec3>& points) const {
+  if (comm_.size() == 1) return decomp_;
   FluidParams p = par_;
   p.partition_points = points;
-  par::Decomposition next = decompose(comm_, global_, p);
-  if (next.boxes() == decomp_.boxes()) return false;
-  repartition(std::move(next));
-  return true;
+  return decompose(comm_, global_, p);
 }
 
 void Solver::repartition(par::Decomposition next) {

@@ -31,6 +31,10 @@ struct CoupledOptions {
   coupling::HoldMode hold = coupling::HoldMode::hold;
   double max_interval_ratio = 0.5;  // warn when N dt_dem > this x the block response time
   bool volume_averaged = true;      // false: eps = 1 in the fluid (blocks do not displace it)
+  // Over ranks (a split DEM): every `rebalance_interval` fluid steps, re-partition when the rank
+  // with the most blocks holds more than `rebalance_above` x the mean (0: never).
+  double rebalance_above = 1.15;
+  int rebalance_interval = 100;
 };
 
 /// Wall time spent per part, s (the cost of the coupling per fluid step is coupling_s / steps).
@@ -78,6 +82,13 @@ class CoupledDriver {
     return ranks_ > 1 ? totals_ : coupler_.totals();
   }
   const CoupledTimings& timings() const { return timings_; }
+  /// Over ranks: the fluid's boxes cut again for where the blocks are now, the DEM's regions
+  /// with them and the coupler's part moved (driver_ranks.cpp). Returns whether they changed.
+  /// step() calls it by CoupledOptions::rebalance_*; a caller may too, between intervals.
+  bool rebalance();
+  /// The same onto given boxes (a test's).
+  void repartition(par::Decomposition next);
+  long long rebalances() const { return rebalances_; }
   const CoupledOptions& options() const { return opt_; }
   /// Largest ratio of the coupling interval to the block response time seen so far.
   double max_interval_ratio() const { return max_ratio_; }
@@ -103,6 +114,10 @@ class CoupledDriver {
   /// On several ranks: every block's forces and the totals from their owners (driver_ranks.cpp).
   void gather_forces();
   void set_part();
+  coupling::GridPart part() const;
+  void maybe_rebalance();                  // by CoupledOptions::rebalance_*, at an interval's start
+  void follow_fluid_boxes();               // after the fluid's load: the coupler on its boxes
+  std::vector<par::IndexBox> part_boxes_;  // the fluid's boxes the coupler's part is of
   /// A DEM of flat-faced blocks split over the ranks with the fluid's boxes (the coupling's
   /// blocks then stay on their rank's part); others run whole on every rank.
   void split_dem();
@@ -123,6 +138,7 @@ class CoupledDriver {
   CoupledTimings timings_;
   std::function<void(const CoupledDriver&)> callback_;
   int ranks_ = 1;
+  long long rebalances_ = 0;
   coupling::BlockForces forces_;     // gathered (several ranks)
   coupling::ExchangeTotals totals_;  // summed in rank order (several ranks)
 };

@@ -125,11 +125,21 @@ class Coupler {
   /// previous value, the stencils, sources, forces and totals, the blocks' history for the
   /// added mass. load() into a coupler built the same way (grid, solid, options) continues
   /// bit for bit; cell arrays of another size are an Error.
+  /// After the fluid's boxes were cut again (a re-partition): the rank's new part of the grid
+  /// (`grid` outlives the coupler), each cell array moved by `move` (from the old part's cells to
+  /// the new part's, ghosts included). The per-block state stays (every block is on every rank);
+  /// the stencils are listed again by the next update_fraction().
+  using CellMove = std::function<std::vector<double>(const std::vector<double>&)>;
+  void regrid(const uwb::Grid& grid, std::vector<std::uint8_t> solid, GridPart part,
+              const CellMove& move);
+
   void save(checkpoint::Writer& w, const std::string& prefix) const;
   void load(const checkpoint::Reader& r, const std::string& prefix);
 
  private:
   /// The handled and owned blocks at the blocks' positions (grid_part.cpp).
+  void set_geometry();  // the cells' volumes and centres from grid_
+  void install_part(GridPart part);
   void classify_blocks(const ParticleView& p);
   /// Resets the per-block arrays of an exchange of n blocks.
   void reset_forces(const ParticleView& p, bool accel);

@@ -85,12 +85,12 @@ class Solver {
   /// (eps, deps_dt, S, K) need only their owned cells written: step() fills their ghosts.
   void exchange(std::vector<double>& cell_values) const { exchange_cells(cell_values); }
 
-  /// Over ranks: the grid cut again with the DEM's blocks at `points` (weighed as
-  /// FluidParams::partition_points), and the state moved to the new boxes (repartition.cpp).
-  /// Returns whether the boxes changed. Collective; nothing on one rank. Every array of grid()'s
-  /// part changes size: a caller's own (the coupling's) must move with Regrid(old, new, ghosts).
-  bool repartition(const std::vector<Vec3>& points);
-  /// Onto the given boxes (a checkpoint's, a test's).
+  /// Over ranks: the boxes the grid would be cut into with the DEM's blocks at `points` (weighed
+  /// as FluidParams::partition_points). Collective.
+  par::Decomposition partition_for(const std::vector<Vec3>& points) const;
+  /// The state moved onto new boxes (repartition.cpp). Collective; nothing on one rank. Every
+  /// array of grid()'s part changes size: a caller's own (the coupling's) must move with
+  /// par::Regrid(old, next, ghost_layers()).
   void repartition(par::Decomposition next);
 
   // ---- cell-centred read access (index Grid::index(i, j, k)) ----
