@@ -115,7 +115,9 @@ TEST(CoupledDriverRanks, ACheckpointAfterARepartitionResumesOnItsBoxes) {
   dem::System dem_through = make_dem();
   CoupledDriver through(dem_through, *fluid_through, options());
   through.prime_fraction();
-  const fs::path dir = fs::temp_directory_path() / "uwb_driver_ranks_ckpt";
+  // One folder per rank count: CTest runs the np1..np4 tests side by side.
+  const fs::path dir =
+      fs::temp_directory_path() / ("uwb_driver_ranks_ckpt_np" + std::to_string(world.size()));
   if (world.root()) fs::remove_all(dir), fs::create_directories(dir);
   world.barrier();
   const fs::path file = dir / ("rank" + std::to_string(world.rank()) + ".h5");
