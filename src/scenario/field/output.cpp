@@ -118,7 +118,8 @@ void FieldRecorder::sample(const cfddem::CoupledDriver& drv, const dem::System& 
 
 // The pile: the blast's statistics (analysis/pile.hpp) with the row's middle as the lateral
 // origin and the median fragment as the block size; pile_profile.csv.
-nlohmann::json FieldRecorder::pile_keys(const std::vector<Vec3>& pos) const {
+nlohmann::json FieldRecorder::pile_keys(const std::vector<Vec3>& pos,
+                                        const std::vector<Quat>& q) const {
   const FieldBench& b = s_->bench;
   const double a = s_->sizes.x50, x_face = b.x_face();
   const auto p = analysis::pile_stats(initial_, pos, layer_, x_face, b.y_axis(), 0.5 * s_->x_min);
@@ -126,8 +127,14 @@ nlohmann::json FieldRecorder::pile_keys(const std::vector<Vec3>& pos) const {
   const auto profile =
       analysis::pile_profile(pos, x_face, a, -b.zone_depth(), b.domain().hi.x - x_face);
   if (writes_) output::atomic_write(dir_ / "pile_profile.csv", analysis::profile_csv(profile));
-  double top = 0;
-  for (std::size_t i = 0; i < pos.size(); ++i) top = std::max(top, pos[i].z + half_edges_[i].z);
+  double top = 0;  // the highest corner of a turned fragment: its half-extent along z
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    const Vec3& h = half_edges_[i];
+    const double up = std::abs(rotate(q[i], {1, 0, 0}).z) * h.x +
+                      std::abs(rotate(q[i], {0, 1, 0}).z) * h.y +
+                      std::abs(rotate(q[i], {0, 0, 1}).z) * h.z;
+    top = std::max(top, pos[i].z + up);
+  }
   nlohmann::json o = {{"blocks_total", p.blocks_total},
                       {"blocks_moved", p.blocks_moved},
                       {"blocks_thrown_ahead", th.blocks},
@@ -182,13 +189,19 @@ nlohmann::json FieldRecorder::finish(const cfddem::CoupledDriver& drv, const dem
   sample(drv, dem, fl, true);
   series_.flush();
   const auto& pos = dem.position();
-  std::string s = "id,layer,x0,y0,z0,x,y,z,edge_x,edge_y,edge_z\n";
+  const auto& q = dem.orientation();
+  // The end pose with its orientation (w, x, y, z: body to world), so that a picture draws a
+  // turned fragment turned.
+  std::string s = "id,layer,x0,y0,z0,x,y,z,qw,qx,qy,qz,edge_x,edge_y,edge_z\n";
   for (std::size_t i = 0; i < pos.size(); ++i)
-    s += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4g},{:.4g},{:.4g}\n", i,
-                     layer_[i], initial_[i].x, initial_[i].y, initial_[i].z, pos[i].x, pos[i].y,
-                     pos[i].z, 2 * half_edges_[i].x, 2 * half_edges_[i].y, 2 * half_edges_[i].z);
+    s += fmt::format(
+        "{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4g},{:.4g},"
+        "{:.4g}\n",
+        i, layer_[i], initial_[i].x, initial_[i].y, initial_[i].z, pos[i].x, pos[i].y, pos[i].z,
+        q[i].w, q[i].x, q[i].y, q[i].z, 2 * half_edges_[i].x, 2 * half_edges_[i].y,
+        2 * half_edges_[i].z);
   if (writes_) output::atomic_write(dir_ / "blocks.csv", s);
-  nlohmann::json o = pile_keys(pos);
+  nlohmann::json o = pile_keys(pos, q);
   if (writes_) figures();
   const auto ext = fluid::first_max_then_min(bubble_t_, bubble_v_);
   o["bubble_peak_volume_m3"] = ext.v_max;

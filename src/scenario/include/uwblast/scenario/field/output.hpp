@@ -30,7 +30,7 @@ class FieldRecorder {
 
  private:
   void write_vtk(const cfddem::CoupledDriver& drv, const dem::System& dem, const fluid::Solver& fl);
-  nlohmann::json pile_keys(const std::vector<Vec3>& pos) const;
+  nlohmann::json pile_keys(const std::vector<Vec3>& pos, const std::vector<Quat>& q) const;
   void figures() const;
   template <class Self, class F>
   static void visit_state(Self& r, F&& f);
