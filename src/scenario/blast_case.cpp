@@ -26,6 +26,7 @@
 #include "uwblast/scenario/rank_summary.hpp"
 #include "uwblast/scenario/restart.hpp"
 #include "uwblast/scenario/sanity.hpp"
+#include "uwblast/scenario/still_water.hpp"
 
 namespace uwb::scenario {
 namespace {
@@ -33,13 +34,6 @@ namespace {
 using namespace blast;
 using cfddem::CoupledDriver;
 using cfddem::CoupledOptions;
-
-// Buoyancy of the blocks in still water while the stack settles (before the fluid exists).
-void set_buoyancy(dem::System& s, double rho_water, const Vec3& g, double water_level) {
-  const auto vol = s.volume();
-  for (std::size_t c = 0; c < s.num_clumps(); ++c)
-    s.external_force()[c] = s.position()[c].z < water_level ? -rho_water * vol[c] * g : Vec3{};
-}
 
 // The shot's DEM system: the walls and blocks of the settled stack, plaster gone (t_off = 0),
 // blocks at rest at the settled positions.
@@ -79,7 +73,7 @@ std::optional<std::pair<std::vector<Vec3>, std::vector<Quat>>> settle_stack(cons
   settle_par.sleep_speed = 0;  // the stack settles whole
   dem::System settle(settle_par);
   build_dem(settle, b, 1e300);
-  set_buoyancy(settle, rho_w, par.gravity, b.geom.water_level);
+  set_still_water_buoyancy(settle, rho_w, par.gravity, b.geom.water_level);
   if (settle.can_distribute()) dem::split_by_blocks(settle, comm);
   if (ckpt.resumed_phase() == "settle") settle.load(*ckpt.resume(), "settle/dem/");
   Progress prog("settle", b.settle_time);

@@ -21,19 +21,13 @@
 #include "uwblast/scenario/rank_summary.hpp"
 #include "uwblast/scenario/restart.hpp"
 #include "uwblast/scenario/sanity.hpp"
+#include "uwblast/scenario/still_water.hpp"
 
 namespace uwb::scenario {
 namespace {
 
 using namespace field;
 using cfddem::CoupledDriver;
-
-// The fragments with buoyancy while they settle (before the fluid exists).
-void set_buoyancy(dem::System& s, double rho_water, const Vec3& g, double water_level) {
-  const auto vol = s.volume();
-  for (std::size_t c = 0; c < s.num_clumps(); ++c)
-    s.external_force()[c] = s.position()[c].z < water_level ? -rho_water * vol[c] * g : Vec3{};
-}
 
 struct Settled {
   std::vector<Vec3> x;
@@ -53,7 +47,7 @@ std::optional<Settled> settle(const FieldSetup& f, const std::vector<Fragment>& 
   sp.sleep_speed = 0;  // the bench settles whole
   dem::System d(sp);
   build_dem(d, f, frags);
-  set_buoyancy(d, f.fluid.rho_water, par.gravity, f.bench.water_level());
+  set_still_water_buoyancy(d, f.fluid.rho_water, par.gravity, f.bench.water_level());
   dem::split_by_blocks(d, comm);
   if (ckpt.resumed_phase() == "settle") d.load(*ckpt.resume(), "settle/dem/");
   Progress prog("settle", f.settle_time);
@@ -75,8 +69,7 @@ std::optional<Settled> settle(const FieldSetup& f, const std::vector<Fragment>& 
 nlohmann::json place_charges(const FieldSetup& f, CoupledDriver& drv, fluid::Solver& fl) {
   drv.prime_fraction();
   const FieldBench& b = f.bench;
-  const Explosive& x = *b.explosive;
-  const blast::Explosive gas{x.heat_of_explosion, x.gas_yield * 1e-3, x.gas_mass_fraction, x.gamma};
+  const blast::Explosive gas = b.explosive->products();
   nlohmann::json holes = nlohmann::json::array();
   for (int k = 0; k < b.holes; ++k) {
     fluid::ChargeFill fill = fl.region_fill(std::size_t(k));

@@ -136,9 +136,8 @@ fluid::FluidParams fluid_params(const FieldSetup& f) {
   fluid::FluidParams p = f.fluid;
   p.water_level = b.water_level();
   for (const Box& r : b.rock()) p.obstacles.push_back(r);
-  const Explosive& x = *b.explosive;
-  const blast::Explosive gas{x.heat_of_explosion, x.gas_yield * 1e-3, x.gas_mass_fraction, x.gamma};
-  p.charge = {x.gamma, blast::gas_constant(gas)};
+  const blast::Explosive gas = b.explosive->products();
+  p.charge = {gas.gamma, blast::gas_constant(gas)};
   for (int k = 0; k < b.holes; ++k) {
     fluid::GasRegion r;
     r.shape = fluid::GasRegion::Shape::Cylinder;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "uwblast/scenario/blast/charge.hpp"
+
 namespace uwb::scenario::field {
 
 /// TNT's heat of explosion, the unit of TNT-equivalent mass: 4.184 MJ/kg.
@@ -25,6 +27,10 @@ struct Explosive {
   double tnt_equivalent(double mass) const { return mass * heat_of_explosion / kTntHeat; }
   /// Weight strength relative to ANFO = 100, by heat of explosion (Kuz-Ram's E).
   double relative_weight_strength() const;
+  /// Its products as the charge model takes them (gas yield per gram).
+  blast::Explosive products() const {
+    return {heat_of_explosion, gas_yield * 1e-3, gas_mass_fraction, gamma};
+  }
 };
 
 /// The explosive of that name; an unknown name is an Error that lists the known ones.
