@@ -15,7 +15,7 @@ namespace uwb::fluid {
 Solver::~Solver() = default;
 
 par::Decomposition Solver::decompose(const par::Comm& comm, const Grid& global,
-                                     const FluidParams& params) {
+                                     const FluidParams& params, bool log_it) {
   const auto box = par::IndexBox::of_size(global.nx(), global.ny(), global.nz());
   if (comm.size() == 1) return par::Decomposition(box, {box});
   // Every fluid cell costs about the same; the cells of the DEM's blocks weigh their work more,
@@ -40,7 +40,7 @@ par::Decomposition Solver::decompose(const par::Comm& comm, const Grid& global,
   opt.criteria = nc;
   par::Decomposition d =
       par::partition(comm, par::Decomposition::on_root(box, comm.size()), work, opt);
-  if (comm.root() && !work.empty()) log_balance(d, work, nc);
+  if (log_it && comm.root() && !work.empty()) log_balance(d, work, nc);
   return d;
 }
 

@@ -15,7 +15,7 @@ par::Decomposition Solver::partition_for(const std::vector<Vec3>& points) const 
   if (comm_.size() == 1) return decomp_;
   FluidParams p = par_;
   p.partition_points = points;
-  return decompose(comm_, global_, p);
+  return decompose(comm_, global_, p, false);
 }
 
 void Solver::repartition(par::Decomposition next) {

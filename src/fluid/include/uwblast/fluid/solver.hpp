@@ -162,8 +162,9 @@ class Solver {
 
  private:
   // The distribution (distribution.cpp).
+  /// The boxes for the work of `params` (log_it: the balance into the log, for a run's start).
   static par::Decomposition decompose(const par::Comm& comm, const Grid& global,
-                                      const FluidParams& params);
+                                      const FluidParams& params, bool log_it = true);
   static void log_balance(const par::Decomposition& d, const std::vector<double>& work, int nc);
   static Grid local_grid(const Grid& global, const par::IndexBox& stored);
   void make_halos();
