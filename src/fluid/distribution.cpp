@@ -51,11 +51,12 @@ void Solver::log_balance(const par::Decomposition& d, const std::vector<double>&
   double total_cells = 0, total_added = 0;
   for (int r = 0; r < d.ranks(); ++r) {
     const par::IndexBox& b = d.box(r);
+    cells[r] = double(b.cells());
     for (int k = b.lo[2]; k < b.hi[2]; ++k)
       for (int j = b.lo[1]; j < b.hi[1]; ++j)
         for (int i = b.lo[0]; i < b.hi[0]; ++i) {
           const std::size_t c = g.offset(i, j, k) * nc;
-          cells[r] += 1, added[r] += nc == 2 ? work[c + 1] : work[c] - 1.0;
+          added[r] += nc == 2 ? work[c + 1] : work[c] - 1.0;
         }
     total_cells += cells[r], total_added += added[r];
   }
