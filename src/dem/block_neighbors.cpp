@@ -99,8 +99,8 @@ void BlockContacts::rebuild(const ClumpState& cl, const WallSet& ws, double t, d
   for (int k = 0; k < nb; ++k) x_build[k] = box[k].centre, q_build[k] = box[k].orientation;
 }
 
-/// Pairs of the listed blocks (cell-list items i are listed_[i]): count, prefix sum, fill (each
-/// block a writes its own segment: deterministic), into new_a_, new_b_ sorted by (a, b). With
+/// Pairs of the listed blocks (cell-list items i are listed_[i]) into new_a_, new_b_ sorted by
+/// (a, b) (fill_half_list: the same for any thread count). With
 /// `owned`, a pair of two blocks that are not this rank's is left to their owners.
 void BlockContacts::find_pairs(double skin, const std::vector<char>* owned) {
   auto visit = [&](int i, auto&& emit) {
@@ -115,7 +115,7 @@ void BlockContacts::find_pairs(double skin, const std::vector<char>* owned) {
         emit(j);
     });
   };
-  fill_half_list(static_cast<int>(listed_.size()), visit, count_, new_a_, new_b_, 256, 64);
+  fill_half_list(static_cast<int>(listed_.size()), visit, count_, new_a_, new_b_, 256);
   for (std::size_t p = 0; p < new_a_.size(); ++p)  // listed_ rises: the order is kept
     new_a_[p] = listed_[new_a_[p]], new_b_[p] = listed_[new_b_[p]];
 }

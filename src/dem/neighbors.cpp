@@ -91,8 +91,8 @@ void ContactList::rebuild(const SphereState& sp, const std::vector<double>& clum
   wall_candidates(sp, ws, t, skin);
 }
 
-/// Pairs: count, prefix sum, fill (each sphere i writes its own segment: deterministic). The
-/// new list is in new_i, new_j, sorted by (i, j); count holds the segment starts.
+/// Pairs (fill_half_list: sorted, the same for any thread count). The new list is in new_i, new_j,
+/// sorted by (i, j); count holds the segment starts.
 void ContactList::find_pairs(const SphereState& sp, double skin) {
   auto visit = [&](int i, auto&& emit) {
     const Vec3 xi = sp.x[i];
@@ -103,7 +103,7 @@ void ContactList::find_pairs(const SphereState& sp, double skin) {
       if (norm2(sp.x[j] - xi) < cut * cut) emit(j);
     });
   };
-  fill_half_list(static_cast<int>(sp.size()), visit, count, new_i, new_j, 512, 256);
+  fill_half_list(static_cast<int>(sp.size()), visit, count, new_i, new_j, 512);
 }
 
 /// Carries the tangential history over (both lists are sorted by (i, j)) and swaps the new list

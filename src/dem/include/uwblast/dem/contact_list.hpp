@@ -2,6 +2,8 @@
 // Contact detection state (part of dem::System): a cell list over the spheres, the Verlet list
 // of sphere pairs within the skin (half list, i < j, never two spheres of one clump, sorted by
 // (i, j)) with the tangential history, and each sphere's candidate wall slots with theirs.
+#include <omp.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -39,30 +41,42 @@ struct CellList {
   }
 };
 
-/// A half list of n items from visit(i, emit), which calls emit(j) for each neighbour j > i:
-/// counted, prefix-summed and filled in two passes (each i writes its own segment, sorted by
-/// j: deterministic for any thread count), parallel when n > min_parallel. count: the segment
-/// starts (n + 1).
+/// A half list of n items from visit(i, emit), which calls emit(j) for each neighbour j > i, in
+/// one pass (the distance tests are the cost): each thread lists one contiguous range of i
+/// (static schedule) into its own buffers, each i's segment sorted by j, and the buffers are
+/// joined in thread order, so the list is sorted by (i, j) for any thread count. Parallel when
+/// n > min_parallel. count: the segment starts (n + 1).
 template <class Visit>
 void fill_half_list(int n, Visit&& visit, std::vector<std::int32_t>& count,
                     std::vector<std::int32_t>& new_i, std::vector<std::int32_t>& new_j,
-                    int min_parallel, int chunk) {
+                    int min_parallel) {
+  std::vector<std::vector<std::int32_t>> part_i(1), part_j(1);
+#pragma omp parallel if (n > min_parallel)
+  {
+#pragma omp single
+    part_i.resize(omp_get_num_threads()), part_j.resize(omp_get_num_threads());
+    std::vector<std::int32_t>& pi = part_i[omp_get_thread_num()];
+    std::vector<std::int32_t>& pj = part_j[omp_get_thread_num()];
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const std::size_t first = pj.size();
+      visit(i, [&](int j) { pj.push_back(j); });
+      std::sort(pj.begin() + first, pj.end());
+      pi.resize(pj.size(), i);
+    }
+  }
+  if (part_i.size() == 1) {
+    new_i.swap(part_i[0]), new_j.swap(part_j[0]);
+  } else {
+    new_i.clear(), new_j.clear();
+    for (std::size_t t = 0; t < part_i.size(); ++t) {
+      new_i.insert(new_i.end(), part_i[t].begin(), part_i[t].end());
+      new_j.insert(new_j.end(), part_j[t].begin(), part_j[t].end());
+    }
+  }
   count.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, chunk) if (n > min_parallel)
-  for (int i = 0; i < n; ++i) {
-    int k = 0;
-    visit(i, [&](int) { ++k; });
-    count[i + 1] = k;
-  }
+  for (std::int32_t i : new_i) ++count[i + 1];
   for (int i = 0; i < n; ++i) count[i + 1] += count[i];
-  new_i.resize(count[n]);
-  new_j.resize(count[n]);
-#pragma omp parallel for schedule(dynamic, chunk) if (n > min_parallel)
-  for (int i = 0; i < n; ++i) {
-    int k = count[i];
-    visit(i, [&](int j) { new_i[k] = i, new_j[k] = j, ++k; });
-    std::sort(new_j.begin() + count[i], new_j.begin() + count[i + 1]);
-  }
 }
 
 /// CSR by key: entry[start[k] .. start[k+1]) are the indices p with key[p] = k, in index order
