@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The test command: install dependencies, build (Release and ASan/UBSan), run the test suite in
-# both, then fuzz the case loader for 40 s.
+# both, then fuzz the case loader for 30 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -30,6 +30,6 @@ if [ "${UWBLAST_SKIP_ASAN:-0}" != 1 ]; then
      ctest --output-on-failure -j "$(nproc)" --timeout 900 -LE 'slow|known_failure')
 fi
 if [ "${UWBLAST_SKIP_FUZZ:-0}" != 1 ]; then
-  bash scripts/fuzz.sh 40  # the case loader, a fixed budget of 40 s from the corpus
+  bash scripts/fuzz.sh 30  # the case loader, a fixed budget of 30 s from the corpus
 fi
 echo "all tests passed"

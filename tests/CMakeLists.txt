@@ -134,7 +134,9 @@ foreach(n 2 3)
   set_tests_properties(mpi.coupled_stack_np${n} PROPERTIES LABELS mpi COST 30
                        ENVIRONMENT SERIES_REL=1e-8)
 endforeach()
-set_tests_properties(mpi.coupled_stack_np2 PROPERTIES LABELS "mpi;slow")
+# 3 ranks in the Release run only (56 s sanitized and oversubscribed; 2 ranks run sanitized): the
+# uneven splits' box arithmetic runs sanitized in parallel.decomposition_np3.
+set_tests_properties(mpi.coupled_stack_np3 PROPERTIES LABELS "mpi;slow")
 # The small blast (settle, charge, shot) the same way, its first millisecond: summary to 1e-9,
 # series to 1e-8 (the coupling forces' last sample differs by 4.5e-9 of its value).
 foreach(n 2 3)
