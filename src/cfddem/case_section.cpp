@@ -23,12 +23,18 @@ config::Section& declare_coupling_section(config::Section& root) {
       .def(1.15)
       .ge(0)
       .doc(
-          "Over MPI ranks: cut the fluid's boxes again (and the DEM's regions with them) when the "
-          "rank with the most blocks holds more than this x the mean (0: never).");
+          "Over MPI ranks: cut the fluid's boxes again when one holds the centres of more than "
+          "this x the mean number of blocks (their coupling work; 0: never).");
+  c.real("dem_rebalance_above", "-")
+      .def(1.05)
+      .ge(0)
+      .doc(
+          "Over MPI ranks: cut the DEM's regions again, by the blocks' work (contacts, awake or "
+          "asleep), when the busiest rank has more than this x the mean (0: never).");
   c.integer("rebalance_interval")
-      .def(100LL)
+      .def(20LL)
       .ge(1)
-      .doc("Over MPI ranks: fluid steps between two looks at the blocks' balance.");
+      .doc("Over MPI ranks: fluid steps between two looks at the balance.");
   c.boolean("volume_averaged")
       .def(true)
       .doc("The blocks' fluid fraction enters the fluid equations.");
@@ -43,6 +49,7 @@ CoupledOptions coupled_options(const config::Table& c) {
   o.max_interval_ratio = c.real("interval_warn_ratio");
   o.volume_averaged = c.boolean("volume_averaged");
   o.rebalance_above = c.real("rebalance_above");
+  o.dem_rebalance_above = c.real("dem_rebalance_above");
   o.rebalance_interval = static_cast<int>(c.integer("rebalance_interval"));
   return o;
 }

@@ -1,7 +1,8 @@
-// The coupled driver over MPI ranks: the fluid is distributed, the DEM's blocks are split with the
-// fluid's boxes (a block belongs to the rank of its centre's cell, for the DEM as for the coupler),
-// and the coupler works on the rank's part of the grid. Every block's forces come from the rank
-// that owns it, so every rank's DEM gets the same forces, bit for bit.
+// The coupled driver over MPI ranks: the fluid is distributed, the coupler works on the rank's
+// part of the grid (a block's forces come from the rank of its centre's cell), and the DEM's
+// blocks are split by their own work: its steps wait for each other's ghosts, so each rank's
+// must cost the same, which the fluid's boxes (cut for cells) do not give. Every rank holds every
+// block's state at the exchange and gets every block's forces, bit for bit.
 #include "uwblast/cfddem/driver.hpp"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "uwblast/core/log.hpp"
 #include "uwblast/dem/rank_regions.hpp"
+#include "uwblast/dem/system.hpp"
 #include "uwblast/parallel/transfer.hpp"
 
 namespace uwb::cfddem {
@@ -26,7 +28,7 @@ void CoupledDriver::split_dem() {
     log::info("coupled: the DEM runs whole on every rank (sphere clumps or bonds: not split)");
     return;
   }
-  dem_->distribute(fluid_->comm(), dem::regions_of(fluid_->global_grid(), fluid_->decomposition()));
+  dem_->distribute(fluid_->comm(), dem::block_partition(*dem_, fluid_->comm()));
 }
 
 coupling::GridPart CoupledDriver::part() const {
@@ -63,21 +65,27 @@ void CoupledDriver::repartition(par::Decomposition next) {
                   [&](const std::vector<double>& a) { return move.cells(a); });
   part_boxes_ = next.boxes();
   // The DEM takes its regions at its next step (every block's state is on every rank).
-  if (dem_->distributed()) dem_->set_regions(dem::regions_of(fluid_->global_grid(), next));
+  if (dem_->distributed()) dem_->set_regions(dem::block_partition(*dem_, fluid_->comm()));
   ++rebalances_;
 }
 
 void CoupledDriver::maybe_rebalance() {
-  if (ranks_ == 1 || !dem_->distributed() || !(opt_.rebalance_above > 0) ||
-      fluid_steps_ % opt_.rebalance_interval != 0 || first_)
+  if (ranks_ == 1 || !dem_->distributed() || fluid_steps_ % opt_.rebalance_interval != 0 || first_)
     return;
-  const dem::System::RankShare r = dem_->rank_share();
-  const double mean = double(dem_->num_clumps()) / ranks_;
-  if (double(r.owned_max) > opt_.rebalance_above * mean && rebalance())
-    log::info(
-        "coupled: t = {:.4g} s: the fluid's boxes cut again (the most blocks on one rank "
-        "were {} of a mean {:.0f})",
-        fluid_->time(), r.owned_max, mean);
+  const par::Comm& comm = fluid_->comm();
+  if (opt_.rebalance_above > 0) {
+    long long mine = 0;
+    for (std::size_t b = 0; b < dem_->num_clumps(); ++b) mine += coupler_.owns(b);
+    const double most = comm.max(double(mine)), mean = double(dem_->num_clumps()) / ranks_;
+    if (most > opt_.rebalance_above * mean && rebalance()) {
+      log::info(
+          "coupled: t = {:.4g} s: the fluid's boxes cut again (the most blocks' centres in one "
+          "were {:.0f} of a mean {:.0f})",
+          fluid_->time(), most, mean);
+      return;
+    }
+  }
+  if (dem::rebalance_blocks(*dem_, comm, opt_.dem_rebalance_above)) ++dem_rebalances_;
 }
 
 // A resumed run on the boxes its checkpoint holds: the coupler's part on them (its cell arrays

@@ -8,6 +8,7 @@
 
 #include "uwblast/core/error.hpp"
 #include "uwblast/dem/system.hpp"
+#include "uwblast/parallel/bisection.hpp"
 
 namespace uwb::dem {
 
@@ -42,48 +43,30 @@ RankRegions regions_of(const Grid& g, const par::Decomposition& d) {
   return r;
 }
 
-RankRegions partition_blocks(const par::Comm& comm, const std::vector<Vec3>& centres, double bin) {
-  if (centres.empty() || !(bin > 0))
-    throw Error("partition_blocks: needs blocks and a bin edge > 0");
-  Vec3 lo = centres[0], hi = centres[0];
-  for (const Vec3& x : centres)
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], x[a]), hi[a] = std::max(hi[a], x[a]);
-  std::array<int, 3> n{};
-  for (int a = 0; a < 3; ++a) n[a] = std::max(1, int(std::ceil((hi[a] - lo[a]) / bin + 1e-9)));
-  // At least one bin per rank along the longest axis, so that every rank can get a part.
-  const int longest = int(std::max_element(n.begin(), n.end()) - n.begin());
-  n[longest] = std::max(n[longest], comm.size());
-  std::array<std::vector<double>, 3> nodes;
-  for (int a = 0; a < 3; ++a) {
-    const double h = std::max(hi[a] - lo[a], bin) / n[a];
-    for (int i = 0; i <= n[a]; ++i) nodes[a].push_back(lo[a] + i * h);
-  }
-  const Grid bins(nodes[0], nodes[1], nodes[2]);
-  const auto global = par::IndexBox::of_size(n[0], n[1], n[2]);
-  const auto start = par::Decomposition::on_root(global, comm.size());
-  std::vector<double> work;
-  if (comm.root()) {
-    // Every bin weighs a little (space without blocks still costs its cell lists), each block 1.
-    work.assign(bins.cells(), 1e-3);
-    for (const Vec3& x : centres)
-      work[bins.index(bins.locate(0, x.x), bins.locate(1, x.y), bins.locate(2, x.z))] += 1;
-  }
-  return regions_of(bins, par::partition(comm, start, work, {1, 0}));
+RankRegions partition_blocks(int ranks, const std::vector<Vec3>& centres,
+                             const std::vector<double>& work) {
+  return {par::bisect_points(centres, work, ranks)};
 }
 
 RankRegions block_partition(const System& s, const par::Comm& comm) {
-  const auto d = s.equivalent_diameter();
-  return partition_blocks(comm, s.position(), *std::max_element(d.begin(), d.end()));
+  return partition_blocks(comm.size(), s.position(), s.work_per_clump());
 }
 
 void split_by_blocks(System& s, const par::Comm& comm) {
   if (comm.size() > 1) s.distribute(comm, block_partition(s, comm));
 }
 
+double work_imbalance(const System& s, const par::Comm& comm) {
+  if (!s.distributed()) return 1.0;
+  const std::vector<double> w = s.work_per_clump();
+  double own = 0;
+  for (std::size_t c = 0; c < w.size(); ++c)
+    if (s.owns(int(c))) own += w[c];
+  return par::imbalance(comm, own);
+}
+
 bool rebalance_blocks(System& s, const par::Comm& comm, double above) {
-  if (!s.distributed() || !(above > 0)) return false;
-  const double mean = double(s.num_clumps()) / comm.size();
-  if (double(s.rank_share().owned_max) <= above * mean) return false;
+  if (!s.distributed() || !(above > 0) || work_imbalance(s, comm) <= above) return false;
   s.set_regions(block_partition(s, comm));
   return true;
 }

@@ -167,6 +167,37 @@ System::RankShare System::rank_share() const {
           static_cast<long long>(c.max(double(ranks_->ghosts))), c.sum(ranks_->migrations)};
 }
 
+// The costs measured on the field bench (docs/performance.md): a listed pair 0.07 us, one that
+// touches 0.36 us more, an awake block's integration about 0.2 us; in units of a touching pair.
+std::vector<double> System::work_per_clump() const {
+  constexpr double listed = 0.16, touching = 0.84, awake = 0.45;
+  const std::size_t n = num_clumps();
+  std::vector<double> w(n, 0.0);
+  const char* asleep = sleep_.asleep.data();
+  for (std::size_t c = 0; c < n; ++c)
+    if (owns(int(c))) w[c] = asleep[c] ? kAsleepWork * awake : awake;
+  // A pair costs its rank the whole computation: halved between two own blocks, all to the one
+  // own block of a pair with a ghost.
+  const BlockPairs& pl = blocks_.pairs;
+  for (std::size_t p = 0; p < pl.size(); ++p) {
+    const int ca = blocks_.clump[pl.a[p]], cb = blocks_.clump[pl.b[p]];
+    if (asleep[ca] && asleep[cb]) continue;
+    const double cost = listed + (pl.springs.count[p] > 0 ? touching : 0.0);
+    const bool oa = owns(ca), ob = owns(cb);
+    if (oa) w[ca] += ob ? 0.5 * cost : cost;
+    if (ob) w[cb] += oa ? 0.5 * cost : cost;
+  }
+  const BlockWallContacts& wc = blocks_.walls;
+  for (std::size_t k = 0; k + 1 < wc.slot_start.size(); ++k) {
+    const int c = blocks_.clump[k];
+    if (!owns(c) || asleep[c]) continue;
+    for (int e = wc.slot_start[k]; e < wc.slot_start[k + 1]; ++e)
+      w[c] += listed + (wc.springs.count[e] > 0 ? touching : 0.0);
+  }
+  if (ranks_) ranks_->comm.sum_owned(w);
+  return w;
+}
+
 bool System::rank_flag(bool mine) const {
   return ranks_ ? ranks_->comm.any(mine) : mine;
 }

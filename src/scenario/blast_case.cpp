@@ -340,7 +340,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   s["cells"] = grid.cells();
   s["end_time_s"] = fluid.time();
   add_cost(s, drv, *dem);
-  add_rank_share(s, *dem, drv.rebalances());
+  add_rank_share(s, *dem, drv.rebalances(), drv.dem_rebalances());
   return s;
 }
 

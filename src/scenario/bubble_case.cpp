@@ -22,7 +22,9 @@ void schema(config::Section& root) {
   b.real("viscosity", "Pa s").def(0.0).ge(0).doc("Liquid dynamic viscosity.");
   b.real("surface_tension", "N/m").def(0.0).ge(0).doc("Surface tension.");
   b.real("gamma", "-").def(1.4).gt(1).doc("Heat-capacity ratio of the (adiabatic) gas.");
-  b.string("model").def(std::string("rayleigh_plesset")).one_of({"rayleigh_plesset", "keller_miksis"})
+  b.string("model")
+      .def(std::string("rayleigh_plesset"))
+      .one_of({"rayleigh_plesset", "keller_miksis"})
       .doc("Bubble equation; Keller–Miksis adds liquid compressibility.");
   b.real("sound_speed", "m/s").def(1480.0).gt(0).doc("Liquid sound speed (keller_miksis only).");
   b.real("end_time", "s").def(0.05).gt(0).doc("Simulated time.");
@@ -47,14 +49,22 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   auto r = fluid::integrate_bubble(p, t_end, 1e-9, false, 0.0, b.real("max_time_step"));
   prog.finish(r.samples.back().t, static_cast<long long>(r.samples.size()));
 
-  output::CsvSeries csv(ctx.out_dir / "series" / "bubble.csv", {"t_s", "R_m", "Rdot_mps", "p_gas_Pa"});
+  output::CsvSeries csv(ctx.out_dir / "series" / "bubble.csv",
+                        {"t_s", "R_m", "Rdot_mps", "p_gas_Pa"});
   const double dt_out = b.real("output_interval");
   double next = 0;
   for (auto& s : r.samples)
     if (s.t >= next) csv.add({s.t, s.R, s.Rdot, s.p_gas}), next += dt_out;
   csv.flush();
-  analysis::plot_series({ctx.out_dir / "series" / "bubble.csv", "t_s", {"R_m"}, 1e3, 1e3,
-                         "time (ms)", "bubble radius (mm)", "Bubble radius", ctx.out_dir / "figures" / "bubble_radius.png"});
+  analysis::plot_series({ctx.out_dir / "series" / "bubble.csv",
+                         "t_s",
+                         {"R_m"},
+                         1e3,
+                         1e3,
+                         "time (ms)",
+                         "bubble radius (mm)",
+                         "Bubble radius",
+                         ctx.out_dir / "figures" / "bubble_radius.png"});
 
   const double V0 = 4.0 / 3.0 * M_PI * std::pow(p.R0, 3);
   const double E = p.p_gas0 * V0 / (p.gamma - 1);
@@ -66,7 +76,8 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   s["p_inf_Pa"] = p.p_inf;
   s["gas_energy_J"] = E;
   // Rayleigh–Willis: T = 1.14 rho^(1/2) E^(1/3) / p_inf^(5/6) (all of E into p_inf V).
-  s["rayleigh_willis_period_ms"] = 1.14 * std::sqrt(p.rho) * std::cbrt(E) / std::pow(p.p_inf, 5.0 / 6) * 1e3;
+  s["rayleigh_willis_period_ms"] =
+      1.14 * std::sqrt(p.rho) * std::cbrt(E) / std::pow(p.p_inf, 5.0 / 6) * 1e3;
   s["ode_steps"] = r.samples.size() - 1;
   return s;
 }
@@ -74,7 +85,8 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
 }  // namespace
 
 Kind bubble_kind() {
-  return {"bubble", "Spherical bubble ODE (Rayleigh–Plesset / Keller–Miksis)", schema, run, nullptr};
+  return {"bubble", "Spherical bubble ODE (Rayleigh–Plesset / Keller–Miksis)", schema, run,
+          nullptr};
 }
 
 }  // namespace uwb::scenario

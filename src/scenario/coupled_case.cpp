@@ -225,7 +225,7 @@ nlohmann::json run(const config::Table& cfg, const RunContext& ctx) {
   s["fluid_ms_per_fluid_step"] = 1e3 * tm.fluid_s / drv.fluid_steps();
   s["dem_ms_per_fluid_step"] = 1e3 * tm.dem_s / drv.fluid_steps();
   s["max_interval_ratio"] = drv.max_interval_ratio();
-  add_rank_share(s, dm, drv.rebalances());
+  add_rank_share(s, dm, drv.rebalances(), drv.dem_rebalances());
   s["max_rel_momentum_imbalance"] = worst;
   s["max_block_speed_mps"] = max_speed;
   return s;

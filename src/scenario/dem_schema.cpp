@@ -163,9 +163,9 @@ void dem_case_schema(config::Section& root) {
       .def(1.25)
       .ge(0)
       .doc(
-          "Over MPI ranks: when the busiest rank owns more than this times the mean number of "
-          "blocks (checked at every energy sample), the blocks are shared out again by a "
-          "block-weighted bisection of where they are then; 0: never.");
+          "Over MPI ranks: when the busiest rank has more than this times the mean block work "
+          "(the blocks' contacts, awake or asleep; checked at every energy sample), the blocks "
+          "are shared out again by a work-weighted bisection of where they are then; 0: never.");
   auto& o = d.sub("output", "DEM output.");
   o.real("vtk_interval", "s").def(1e-3).ge(0).doc("Spacing of particle VTK frames (0 = none).");
   o.real("energy_interval", "s").def(1e-4).gt(0).doc("Spacing of rows in series/dem_energy.csv.");

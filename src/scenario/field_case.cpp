@@ -248,7 +248,7 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   for (int i = 0; i < 4; ++i)
     s[fmt::format("fluid_ms_per_step_{}", phases[i])] = 1e3 * st.fluid_phase_s[i] / n;
   if (ctx.comm.size() > 1) s["mpi_fluid_halo_s_per_step"] = st.fluid_halo_s / n;  // within fluid_s
-  add_rank_share(s, dem, drv.rebalances());
+  add_rank_share(s, dem, drv.rebalances(), drv.dem_rebalances());
   return s;
 }
 

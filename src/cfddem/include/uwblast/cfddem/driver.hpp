@@ -31,10 +31,13 @@ struct CoupledOptions {
   coupling::HoldMode hold = coupling::HoldMode::hold;
   double max_interval_ratio = 0.5;  // warn when N dt_dem > this x the block response time
   bool volume_averaged = true;      // false: eps = 1 in the fluid (blocks do not displace it)
-  // Over ranks (a split DEM): every `rebalance_interval` fluid steps, re-partition when the rank
-  // with the most blocks holds more than `rebalance_above` x the mean (0: never).
+  // Over ranks (a split DEM), every `rebalance_interval` fluid steps: the DEM's regions cut again
+  // when the busiest rank has more than `dem_rebalance_above` x the mean block work, the
+  // fluid's boxes when one holds more than `rebalance_above` x the mean of the blocks' centres
+  // (its coupling work). 0: never.
   double rebalance_above = 1.15;
-  int rebalance_interval = 100;
+  double dem_rebalance_above = 1.05;
+  int rebalance_interval = 20;
 };
 
 /// Wall time spent per part, s (the cost of the coupling per fluid step is coupling_s / steps).
@@ -82,13 +85,16 @@ class CoupledDriver {
     return ranks_ > 1 ? totals_ : coupler_.totals();
   }
   const CoupledTimings& timings() const { return timings_; }
-  /// Over ranks: the fluid's boxes cut again for where the blocks are now, the DEM's regions
-  /// with them and the coupler's part moved (driver_ranks.cpp). Returns whether they changed.
-  /// step() calls it by CoupledOptions::rebalance_*; a caller may too, between intervals.
+  /// Over ranks: the fluid's boxes cut again for where the blocks are now, the coupler's part
+  /// moved, and the DEM's regions cut again by its blocks' work (driver_ranks.cpp). Returns
+  /// whether the fluid's boxes changed. step() calls it by CoupledOptions::rebalance_*; a caller
+  /// may too, between intervals.
   bool rebalance();
   /// The same onto given boxes (a test's).
   void repartition(par::Decomposition next);
+  /// Re-partitions of the fluid's boxes, and of the DEM's regions alone, so far.
   long long rebalances() const { return rebalances_; }
+  long long dem_rebalances() const { return dem_rebalances_; }
   const CoupledOptions& options() const { return opt_; }
   /// Largest ratio of the coupling interval to the block response time seen so far.
   double max_interval_ratio() const { return max_ratio_; }
@@ -138,7 +144,7 @@ class CoupledDriver {
   CoupledTimings timings_;
   std::function<void(const CoupledDriver&)> callback_;
   int ranks_ = 1;
-  long long rebalances_ = 0;
+  long long rebalances_ = 0, dem_rebalances_ = 0;
   coupling::BlockForces forces_;     // gathered (several ranks)
   coupling::ExchangeTotals totals_;  // summed in rank order (several ranks)
 };

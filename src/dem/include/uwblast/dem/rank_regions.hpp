@@ -1,8 +1,8 @@
 #pragma once
 // The regions of space that the ranks of a distributed DEM own (System::distribute;
 // docs/theory.md, "The DEM over ranks"): a block belongs to the rank whose region holds its
-// centre. The regions come from the fluid's decomposition (co-located, so the coupling stays on
-// the rank) or from a partition of the blocks' own bounding box weighted by their count.
+// centre. The regions come from the fluid's decomposition or, so that every rank's DEM steps cost
+// the same, from a bisection of the blocks weighted by their work.
 #include <vector>
 
 #include "uwblast/core/box.hpp"
@@ -26,20 +26,25 @@ struct RankRegions {
 /// faces on the grid's boundary pushed to infinity.
 RankRegions regions_of(const Grid& g, const par::Decomposition& d);
 
-/// Regions for the blocks at `centres` (every rank passes all of them) on `comm`'s ranks: Zoltan's
-/// recursive coordinate bisection (par::partition) of a grid of bins of edge `bin` over their
-/// bounding box, each bin weighted by its blocks. Collective.
-RankRegions partition_blocks(const par::Comm& comm, const std::vector<Vec3>& centres, double bin);
+/// One region per rank for the blocks at `centres` with their `work` (every rank passes all of
+/// them): par::bisect_points, each cut where the work splits in proportion to the ranks on its
+/// two sides. No messages: the same input gives every rank the same regions.
+RankRegions partition_blocks(int ranks, const std::vector<Vec3>& centres,
+                             const std::vector<double>& work);
 
 class System;
-/// partition_blocks of s's blocks where they are now (bins of the largest block's equivalent
-/// diameter); every rank must hold every block's position (System::synchronize). Collective.
+/// partition_blocks of s's blocks where they are now, weighed by what their steps cost
+/// (System::work_per_clump); every rank must hold every block's position (System::synchronize).
+/// Collective.
 RankRegions block_partition(const System& s, const par::Comm& comm);
 /// On more than one rank: s distributed by block_partition. Collective.
 void split_by_blocks(System& s, const par::Comm& comm);
-/// A distributed s whose busiest rank owns more than `above` x the mean of the blocks gets new
-/// regions (block_partition, taken at its next step); returns whether it did. Call it where
-/// every rank holds every block's position (after System::synchronize). Collective.
+/// The busiest rank's share of s's work (System::work_per_clump) over the mean; 1 when s is
+/// not distributed. Collective.
+double work_imbalance(const System& s, const par::Comm& comm);
+/// A distributed s whose work_imbalance is above `above` gets new regions (block_partition,
+/// taken at its next step); returns whether it did. Call it where every rank holds every
+/// block's position (after System::synchronize). Collective.
 bool rebalance_blocks(System& s, const par::Comm& comm, double above);
 
 }  // namespace uwb::dem
