@@ -28,7 +28,12 @@ if(UWBLAST_NATIVE)
   endif()
 endif()
 if(UWBLAST_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # UBSan without its null and alignment checks, which guard every access and doubled the
+  # sanitized build's compile time (an app unity batch: 39 s, 24 s without, 18 s ASan alone):
+  # ASan reports a null dereference with its stack, and x86 loads at any alignment (the code
+  # does no type punning). Overflow, shift, bounds, float-cast, enum, bool, vptr, return stay.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,alignment
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # GCC 12 reports maybe-uninitialized inside std::function/std::variant only when the
   # sanitizers instrument them (false positives; the Release build checks that warning).
   add_compile_options(-Wno-maybe-uninitialized)

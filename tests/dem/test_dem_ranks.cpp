@@ -193,3 +193,56 @@ TEST(DemRanks, ARebalanceSharesOutTheBlocksOfABusyRank) {
   }
   expect_same_bits(ranks, one);
 }
+
+TEST(DemRanks, TheRegionsShareTheWorkNotTheCount) {
+  // A face-to-face stack of 72 cubes (24 columns of 3) beside 72 cubes lying apart in a row on
+  // the floor: a stacked cube's step costs its pairs, a lone one only its floor. Regions cut by
+  // the work give each rank the same work, to a column of the stack (3 cubes, about 3 % of it);
+  // by the count the stack's ranks carry more. Either way the run keeps one rank's bits.
+  const par::Comm world = par::Comm::world();
+  const int np = world.size();
+  Params p;
+  p.dt = 1e-6;
+  auto build = [&] {
+    System s = bench(p);
+    s.add_wall(Wall::plane("floor", {}, {0, 0, 1}));
+    const int t = s.add_template(Template::rounded_box("cube", kA, kR, 2100));
+    LatticeFill stack;
+    stack.template_index = t;
+    stack.first_centre = {kA / 2, kA / 2, kA / 2};
+    stack.spacing = {kA, kA, kA};
+    stack.count = {24, 1, 3};
+    lattice_fill(s, stack);
+    LatticeFill apart = stack;
+    apart.first_centre = {0.3, kA / 2, kA / 2};
+    apart.spacing = {3 * kA, kA, kA};
+    apart.count = {72, 1, 1};
+    lattice_fill(s, apart);
+    return s;
+  };
+  System one = build(), ranks = build();
+  split_by_blocks(ranks, world);
+  one.advance(300), ranks.advance(300);
+  ranks.synchronize();
+  const std::vector<double> w = ranks.work_per_clump();
+  ASSERT_EQ(w.size(), 144u);
+  EXPECT_GT(w[30], 1.5 * w[143]);            // a stacked cube's work against a lone one's
+  auto spread = [&](const RankRegions& r) {  // the busiest region's work over the mean
+    std::vector<double> sum(np, 0.0);
+    double total = 0;
+    for (std::size_t c = 0; c < w.size(); ++c) sum[r.owner(ranks.position()[c])] += w[c];
+    for (double v : sum) total += v;
+    return *std::max_element(sum.begin(), sum.end()) / (total / np);
+  };
+  const RankRegions by_work = block_partition(ranks, world);
+  const RankRegions by_count =
+      partition_blocks(np, ranks.position(), std::vector<double>(w.size(), 1.0));
+  EXPECT_LT(spread(by_work), 1.08);  // 1.003, 1.010, 1.068 on 2, 3, 4 ranks
+  if (np > 1) {
+    EXPECT_GT(spread(by_count), spread(by_work) + 0.15);  // 1.19, 1.22, 1.24
+    ranks.set_regions(by_work);
+  }
+  one.advance(300), ranks.advance(300);
+  expect_same_bits(ranks, one);
+  EXPECT_LT(work_imbalance(ranks, world), 1.08);
+}
