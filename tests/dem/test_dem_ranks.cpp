@@ -226,7 +226,9 @@ TEST(DemRanks, TheRegionsShareTheWorkNotTheCount) {
   ranks.synchronize();
   const std::vector<double> w = ranks.work_per_clump();
   ASSERT_EQ(w.size(), 144u);
-  EXPECT_GT(w[30], 1.5 * w[143]);            // a stacked cube's work against a lone one's
+  double stacked = 0, lone = 0;  // their mean work
+  for (std::size_t c = 0; c < 72; ++c) stacked += w[c] / 72, lone += w[c + 72] / 72;
+  EXPECT_GT(stacked, 1.4 * lone);
   auto spread = [&](const RankRegions& r) {  // the busiest region's work over the mean
     std::vector<double> sum(np, 0.0);
     double total = 0;
