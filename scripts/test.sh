@@ -4,6 +4,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+# A rank waiting for a message yields its core: ctest -j2 runs two MPI tests at once on the 2
+# cores, and a rank that spins steals its core from the other test's working rank (six 2-rank
+# tests side by side: 40.5 s instead of 43.0 s).
+export OMPI_MCA_mpi_yield_when_idle=1
 bash scripts/install-deps.sh
 # Fresh build folders are configured as unity builds (about a third less compile time; see
 # scripts/build.sh); folders configured before keep their setting.
