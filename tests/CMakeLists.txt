@@ -71,7 +71,7 @@ function(add_mpi_tests name target)
     add_test(NAME ${name}_np${n}
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe
                      $<TARGET_FILE:${target}>)
-    set_tests_properties(${name}_np${n} PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS ${n} ENVIRONMENT
+    set_tests_properties(${name}_np${n} PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT
       "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fluid/lsan.supp:print_suppressions=0;ASAN_OPTIONS=fast_unwind_on_malloc=0")
   endforeach()
 endfunction()
@@ -250,13 +250,3 @@ set_tests_properties(vtk.blocks_in_paraview PROPERTIES SKIP_RETURN_CODE 77
 # The longest of the rest, started first in a fresh build folder (Release and sanitized).
 set_tests_properties(restart.kill9_blast_small PROPERTIES COST 90)
 set_tests_properties(validate.dem restart.exact_blast_small validate.coupling PROPERTIES COST 60)
-# A test on N ranks takes N of ctest's slots (at most all of -j), so ctest -j2 never runs it
-# beside another: ranks time-slicing the 2 cores with another test's wait a scheduler slice at
-# each message (dem.ranks_np2, sanitized: 92 s beside another 2-rank test, 20 s alone).
-# add_mpi_tests does the same for the GoogleTest executables.
-get_property(uwb_tests DIRECTORY PROPERTY TESTS)
-foreach(t ${uwb_tests})
-  if(t MATCHES "_np([2-9])$")
-    set_tests_properties(${t} PROPERTIES PROCESSORS ${CMAKE_MATCH_1})
-  endif()
-endforeach()
