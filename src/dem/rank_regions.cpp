@@ -1,14 +1,10 @@
 // The ranks' regions of a distributed DEM: ownership by the block's centre, the ghost test, and
-// the regions from a grid's decomposition or from the blocks' own partition.
+// the regions from the blocks' partition by their work.
 #include "uwblast/dem/rank_regions.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-
-#include "uwblast/core/error.hpp"
 #include "uwblast/dem/system.hpp"
 #include "uwblast/parallel/bisection.hpp"
+#include "uwblast/parallel/decomposition.hpp"
 
 namespace uwb::dem {
 
@@ -29,20 +25,6 @@ bool RankRegions::near(int r, const Vec3& x, double range) const {
   return true;
 }
 
-RankRegions regions_of(const Grid& g, const par::Decomposition& d) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  RankRegions r;
-  for (const par::IndexBox& b : d.boxes()) {
-    Box box;
-    for (int a = 0; a < 3; ++a) {
-      box.lo[a] = b.lo[a] == 0 ? -inf : g.node(a, b.lo[a]);
-      box.hi[a] = b.hi[a] == g.n(a) ? inf : g.node(a, b.hi[a]);
-    }
-    r.boxes.push_back(box);
-  }
-  return r;
-}
-
 RankRegions partition_blocks(int ranks, const std::vector<Vec3>& centres,
                              const std::vector<double>& work) {
   return {par::bisect_points(centres, work, ranks)};
@@ -56,18 +38,25 @@ void split_by_blocks(System& s, const par::Comm& comm) {
   if (comm.size() > 1) s.distribute(comm, block_partition(s, comm));
 }
 
-double work_imbalance(const System& s, const par::Comm& comm) {
-  if (!s.distributed()) return 1.0;
-  const std::vector<double> w = s.work_per_clump();
+namespace {
+// The busiest rank's share of the work w (every clump's, System::work_per_clump) over the mean.
+double imbalance_of(const System& s, const std::vector<double>& w, const par::Comm& comm) {
   double own = 0;
   for (std::size_t c = 0; c < w.size(); ++c)
     if (s.owns(int(c))) own += w[c];
   return par::imbalance(comm, own);
 }
+}  // namespace
+
+double work_imbalance(const System& s, const par::Comm& comm) {
+  return s.distributed() ? imbalance_of(s, s.work_per_clump(), comm) : 1.0;
+}
 
 bool rebalance_blocks(System& s, const par::Comm& comm, double above) {
-  if (!s.distributed() || !(above > 0) || work_imbalance(s, comm) <= above) return false;
-  s.set_regions(block_partition(s, comm));
+  if (!s.distributed() || !(above > 0)) return false;
+  const std::vector<double> w = s.work_per_clump();  // one gather for the test and the cut
+  if (imbalance_of(s, w, comm) <= above) return false;
+  s.set_regions(partition_blocks(comm.size(), s.position(), w));
   return true;
 }
 

@@ -170,12 +170,12 @@ System::RankShare System::rank_share() const {
 // The costs measured on the field bench (docs/performance.md): a listed pair 0.07 us, one that
 // touches 0.36 us more, an awake block's integration about 0.2 us; in units of a touching pair.
 std::vector<double> System::work_per_clump() const {
-  constexpr double listed = 0.16, touching = 0.84, awake = 0.45;
+  constexpr double listed = 0.16, touching = 0.84, awake = 0.45, asleep_share = 0.1;
   const std::size_t n = num_clumps();
   std::vector<double> w(n, 0.0);
   const char* asleep = sleep_.asleep.data();
   for (std::size_t c = 0; c < n; ++c)
-    if (owns(int(c))) w[c] = asleep[c] ? kAsleepWork * awake : awake;
+    if (owns(int(c))) w[c] = asleep[c] ? asleep_share * awake : awake;
   // A pair costs its rank the whole computation: halved between two own blocks, all to the one
   // own block of a pair with a ghost.
   const BlockPairs& pl = blocks_.pairs;

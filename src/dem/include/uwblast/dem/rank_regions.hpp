@@ -1,14 +1,12 @@
 #pragma once
 // The regions of space that the ranks of a distributed DEM own (System::distribute;
 // docs/theory.md, "The DEM over ranks"): a block belongs to the rank whose region holds its
-// centre. The regions come from the fluid's decomposition or, so that every rank's DEM steps cost
-// the same, from a bisection of the blocks weighted by their work.
+// centre. The regions are a bisection of the blocks weighted by their work, so that every rank's
+// DEM steps cost the same.
 #include <vector>
 
 #include "uwblast/core/box.hpp"
-#include "uwblast/core/grid.hpp"
 #include "uwblast/parallel/comm.hpp"
-#include "uwblast/parallel/decomposition.hpp"
 
 namespace uwb::dem {
 
@@ -21,10 +19,6 @@ struct RankRegions {
   /// Whether x lies within `range` of region r (the ghost test).
   bool near(int r, const Vec3& x, double range) const;
 };
-
-/// The regions of a decomposition of grid `g`: each rank's box of cells in coordinates, the
-/// faces on the grid's boundary pushed to infinity.
-RankRegions regions_of(const Grid& g, const par::Decomposition& d);
 
 /// One region per rank for the blocks at `centres` with their `work` (every rank passes all of
 /// them): par::bisect_points, each cut where the work splits in proportion to the ranks on its

@@ -182,13 +182,12 @@ class System {
     long long owned_min = 0, owned_max = 0, ghosts_max = 0, migrations = 0;
   };
   RankShare rank_share() const;
-  /// What a step costs for each clump, in units of a touching pair: its integration (kAsleepWork
-  /// of it asleep) plus the pairs it is in that a step computes (not both asleep; halved between
+  /// What a step costs for each clump, in units of a touching pair: its integration (a tenth of
+  /// it asleep) plus the pairs it is in that a step computes (not both asleep; halved between
   /// two own blocks) and its wall slots, each listed one a little, one that touches the most.
   /// Every clump's, on every rank (collective: each owner's, gathered; the last build's lists).
   /// The DEM's balance weighs blocks by it.
   std::vector<double> work_per_clump() const;
-  static constexpr double kAsleepWork = 0.1;
 
  private:
   void initialize();
