@@ -203,6 +203,11 @@ add_restart_test(exact_blast_vieille restart_exact.sh ${CMAKE_CURRENT_SOURCE_DIR
                  "2 40" --set charge.model=vieille --set bench.plaster_thickness=1e-3
                  --set bench.plaster_seals=true
                  --set charge.heat_loss=true)
+# The seal that opens with its cracks' area keeps the faces it opened in the checkpoint (a crack
+# that closes again leaves its face open): one stop, at 2.1 ms, when 30 of the 32 faces are open.
+add_restart_test(exact_blast_crack_seal restart_exact.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml
+                 "120" --set charge.model=vieille --set bench.plaster_thickness=1e-3
+                 --set bench.plaster_seal_opens=crack_area)
 add_restart_test(exact_dem_throw restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/dem_throw_short.toml
                  "1 7 23")
 add_restart_test(exact_fluid_tank restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml
@@ -239,7 +244,7 @@ add_restart_test(kill9_blast_small kill9_resume.sh ${CMAKE_CURRENT_SOURCE_DIR}/d
 set_tests_properties(restart.exact_blast_small PROPERTIES LABELS "restart;slow")
 # The Vieille variant's checkpoint differs by the burn's state only: Release run only (36 s
 # sanitized).
-set_tests_properties(restart.exact_blast_vieille PROPERTIES LABELS "restart;slow")
+set_tests_properties(restart.exact_blast_vieille restart.exact_blast_crack_seal PROPERTIES LABELS "restart;slow")
 # Sanitized runs are ~3x slower: these stay in the Release run.
 set_tests_properties(restart.exact_dem_throw restart.exact_fluid_tank restart.kill9_blast_small
                      PROPERTIES LABELS "restart;slow")

@@ -159,22 +159,52 @@ TEST(Bench, StemmingPlugFillsTheCutHoleOnly) {
 }
 
 // The sealing skin (bench.plaster_seals) closes the fluid's face over each skin block's outer
-// face (the small bench: 4 x 4 blocks on the front and on the top, on a 10 mm grid) until a
-// strip on that block's edges breaks; a joint's strip opens the two blocks on either side.
-TEST(Plaster, SealClosesTheStackFacesUntilTheirStripsBreak) {
+// face (the small bench: 4 x 4 blocks on the front and on the top, on a 10 mm grid) until the
+// skin opens there. The corner block of the front's bottom row has four strips: two joints
+// (half their crack's area each) and two to the bench (all of it); pulled out by w, its cracks
+// give 3 a w of open area, against the pores' eps_min a^2 = 0.4 a^2: closed at w = 1 mm, open at
+// 1.5 mm, while its neighbours (one joint crack each, a w / 2) stay closed. With
+// plaster_seal_opens = "strip_break" the first broken strip opens the blocks on both sides.
+TEST(Plaster, SealClosesTheStackFacesUntilItsCracksOpenAsWideAsItsPores) {
   SmallShot shot({"bench.plaster_thickness=1e-3", "bench.plaster_seals=true"});
   const auto faces =
       add_plaster_bonds(*shot.dem, shot.b.geom, shot.b.geom.block_centres(), shot.b.plaster, 0.1);
-  dem::BondSet bonds = shot.dem->bonds();
-  PlasterSeal seal(shot.b.geom, bonds, faces);
-  seal.apply(bonds, *shot.fluid);
+  dem::System& dem = *shot.dem;
+  const dem::BondSet& bonds = dem.bonds();
+  ASSERT_NEAR(shot.b.fluid.eps_min, 0.4, 1e-12);
+  PlasterSeal seal(shot.b.geom, bonds, faces, shot.b.fluid.eps_min, false);
+  seal.apply(dem, *shot.fluid);
   EXPECT_EQ(seal.sealed(), 32u);
   EXPECT_EQ(shot.fluid->membrane_faces(), 32u);
-  ASSERT_GE(bonds.b[0], 0);  // a joint between two front blocks
-  bonds.broken[0] = 1;
-  seal.apply(bonds, *shot.fluid);
-  EXPECT_EQ(seal.sealed(), 30u);
-  EXPECT_EQ(shot.fluid->membrane_faces(), 30u);
+  ASSERT_GE(bonds.b[0], 0);  // a joint between two front blocks, from the corner block
+  const int c = bonds.a[0];
+  std::size_t strips = 0;
+  for (std::size_t k = 0; k < bonds.size(); ++k) strips += bonds.a[k] == c || bonds.b[k] == c;
+  ASSERT_EQ(strips, 4u);
+  const Vec3 x0 = dem.position()[std::size_t(c)];
+  const Quat q0 = dem.orientation()[std::size_t(c)];
+  auto pull_out = [&](double w) {
+    dem.set_position(c, x0 + Vec3{w, 0, 0}, q0);
+    dem.set_velocity(c, {}, {});
+    dem.step();  // the bonds' force pass breaks its strips
+  };
+  pull_out(1e-3);
+  for (std::size_t k = 0; k < bonds.size(); ++k)
+    EXPECT_EQ(bonds.broken[k] != 0, bonds.a[k] == c || bonds.b[k] == c) << "bond " << k;
+  EXPECT_NEAR(norm(dem.bond_opening(0)), 1e-3, 1e-5);
+  seal.apply(dem, *shot.fluid);
+  EXPECT_EQ(seal.sealed(), 32u);  // 3 a w = 0.3 a^2 < 0.4 a^2
+  pull_out(1.5e-3);
+  seal.apply(dem, *shot.fluid);
+  EXPECT_EQ(seal.sealed(), 31u);  // 0.45 a^2: the corner opens, its neighbours do not
+  EXPECT_EQ(shot.fluid->membrane_faces(), 31u);
+  pull_out(0);  // the cracks close again, the face stays open
+  seal.apply(dem, *shot.fluid);
+  EXPECT_EQ(seal.sealed(), 31u);
+  PlasterSeal at_break(shot.b.geom, bonds, faces, shot.b.fluid.eps_min, true);
+  at_break.apply(dem, *shot.fluid);
+  EXPECT_EQ(at_break.sealed(), 29u);  // the corner and its two neighbours
+  EXPECT_EQ(shot.fluid->membrane_faces(), 29u);
   // A seal needs a skin that can break: asked for without one, it is an error; the default
   // seal goes with the default skin.
   auto setup = [](const std::vector<std::string>& sets) {

@@ -99,13 +99,16 @@ void System::bond_forces() {
   }
 }
 
+Vec3 System::bond_opening(std::size_t k) const {
+  return anchor_b(bonds_, k, cl_, templates_).x -
+         anchor_of(cl_, templates_, bonds_.a[k], bonds_.arm_a[k]).x;
+}
+
 double System::bond_elastic_energy() const {
   double e = 0;
   for (std::size_t k = 0; k < bonds_.size(); ++k) {
     if (bonds_.broken[k]) continue;
-    const Vec3 d = anchor_b(bonds_, k, cl_, templates_).x -
-                   anchor_of(cl_, templates_, bonds_.a[k], bonds_.arm_a[k]).x;
-    e += 0.5 * bonds_.law[k].stiffness * norm2(d);
+    e += 0.5 * bonds_.law[k].stiffness * norm2(bond_opening(k));
   }
   return e;
 }

@@ -198,11 +198,13 @@ struct ShotState {
     fluid.save(w, "fluid");
     drv.save(w, "coupled");
     rec.save(w, "recorder/");
+    seal.save(w);
     loop.save(w);
   }
   void load(const checkpoint::Reader& r) {
     dem.load(r, "dem/");
-    seal.apply(dem.bonds(), fluid);  // the faces closed as they were saved
+    seal.load(r);
+    seal.apply(dem, fluid);  // the faces closed as they were saved
     fluid.load(r, "fluid");
     drv.load(r, "coupled");
     rec.load(r, "recorder/");
@@ -222,7 +224,7 @@ void shoot_to_rest(ShotState& st, const ShotPlan& p, const DemSanity& sanity, Ch
   prog.expect_change_at(p.late_after, "the coupling interval grows then");
   prog.may_end_early("when every block rests");
   while (fluid.time() < p.end_time - 0.5 * dem.dt()) {
-    st.seal.apply(dem.bonds(), st.fluid);  // before a checkpoint: it saves the faces as used
+    st.seal.apply(dem, st.fluid);  // before a checkpoint: it saves the faces as used
     const bool stop = ckpt.stop_here(fluid.time());
     ckpt.at_step_boundary(fluid.time(), stop, "shot", [&](checkpoint::Writer& w) { st.save(w); });
     if (stop) break;
@@ -323,7 +325,9 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
                     run.real("vtk_interval"), run.reals("snapshot_times"), ctx.comm.root());
   rec.set_late_vtk_interval(p.late_after, run.real("vtk_interval_late"));
   const DemSanity sanity(*dem, "dem.dt", charge.state.energy);  // from the shot's start
-  PlasterSeal seal = b.plaster.seals ? PlasterSeal(b.geom, dem->bonds(), skin) : PlasterSeal();
+  PlasterSeal seal = b.plaster.seals ? PlasterSeal(b.geom, dem->bonds(), skin, b.fluid.eps_min,
+                                                   b.plaster.seal_opens_at_break)
+                                     : PlasterSeal();
   ShotState st{settled->first, settled->second, *dem, fluid, drv, rec, seal, {}};
   if (ckpt.resumed_phase() == "shot")
     st.load(*ckpt.resume());  // over the fresh shot's state: the charge placed as at t = 0

@@ -4,6 +4,10 @@
 #include <array>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "uwblast/core/error.hpp"
+
 namespace uwb::scenario::blast {
 
 std::vector<PlasterFace> add_plaster_bonds(dem::System& s, const BenchGeometry& g,
@@ -73,7 +77,10 @@ std::vector<PlasterFace> add_plaster_bonds(dem::System& s, const BenchGeometry& 
 }
 
 PlasterSeal::PlasterSeal(const BenchGeometry& g, const dem::BondSet& bonds,
-                         const std::vector<PlasterFace>& faces) {
+                         const std::vector<PlasterFace>& faces, double eps_min, bool opens_at_break)
+    : open_area_(eps_min * g.block_size * g.block_size),
+      block_size_(g.block_size),
+      at_break_(opens_at_break) {
   const std::vector<Vec3> centres = g.block_centres();  // clump c is the lattice's block c
   const Box C = g.cavity_box();
   const double h = 0.5 * g.block_size;
@@ -92,17 +99,33 @@ PlasterSeal::PlasterSeal(const BenchGeometry& g, const dem::BondSet& bonds,
         at = int(patches_.size());
         patches_.push_back({m, {}});
       }
-      patches_[std::size_t(at)].bonds.push_back(k);
+      patches_[std::size_t(at)].strips.push_back({k, bonds.b[k] < 0 ? 1.0 : 0.5});
     }
   }
+  opened_.assign(patches_.size(), 0);
 }
 
-void PlasterSeal::apply(const dem::BondSet& bonds, fluid::Solver& fluid) {
+// A crack narrower than the pores behind it is the gas's throat: the face stays closed until
+// its cracks' open area reaches the pores' (docs/theory.md, "Plaster skin", Seal).
+bool PlasterSeal::opens(const Patch& p, const dem::System& dem) const {
+  const dem::BondSet& bonds = dem.bonds();
+  double area = 0;
+  bool broken = false;
+  for (const Strip& s : p.strips) {
+    if (!bonds.broken[s.bond]) continue;
+    broken = true;
+    area += s.share * block_size_ * norm(dem.bond_opening(s.bond));
+  }
+  return broken && (at_break_ || area >= open_area_);
+}
+
+void PlasterSeal::apply(const dem::System& dem, fluid::Solver& fluid) {
   if (patches_.empty()) return;
   std::vector<char> now(patches_.size());
-  for (std::size_t p = 0; p < patches_.size(); ++p)
-    now[p] = std::none_of(patches_[p].bonds.begin(), patches_[p].bonds.end(),
-                          [&](std::size_t k) { return bonds.broken[k] != 0; });
+  for (std::size_t p = 0; p < patches_.size(); ++p) {
+    if (!opened_[p] && opens(patches_[p], dem)) opened_[p] = 1;
+    now[p] = !opened_[p];
+  }
   if (now == sealed_) return;  // sealed_ is empty before the first call
   std::vector<fluid::MembranePatch> closed;
   for (std::size_t p = 0; p < patches_.size(); ++p)
@@ -113,6 +136,18 @@ void PlasterSeal::apply(const dem::BondSet& bonds, fluid::Solver& fluid) {
 
 std::size_t PlasterSeal::sealed() const {
   return std::size_t(std::count(sealed_.begin(), sealed_.end(), char(1)));
+}
+
+void PlasterSeal::save(checkpoint::Writer& w) const {
+  if (!patches_.empty()) w.put("seal/opened", opened_);
+}
+
+void PlasterSeal::load(const checkpoint::Reader& r) {
+  if (patches_.empty()) return;
+  r.get("seal/opened", opened_);
+  if (opened_.size() != patches_.size())
+    throw Error(fmt::format("checkpoint: seal/opened has {} faces, the case's skin {}",
+                            opened_.size(), patches_.size()));
 }
 
 }  // namespace uwb::scenario::blast

@@ -67,6 +67,14 @@ void bench_keys(config::Section& root) {
           "stay closed while every strip on that block's edges holds, so the gas leaves the "
           "stack only where the skin has cracked (only with plaster_thickness > 0; docs/theory.md, "
           "\"Plaster skin\").");
+  g.string("plaster_seal_opens")
+      .def(std::string("strip_break"))
+      .one_of({"strip_break", "crack_area"})
+      .doc(
+          "When a sealed face opens: strip_break, at the first broken strip on its edges; "
+          "crack_area, once the cracks of its broken strips give as much open area as the pores "
+          "under it, coupling.eps_min block_size^2 (docs/theory.md, \"Plaster skin\"; "
+          "docs/calibration.md, session 19: not adopted).");
   g.real("plaster_tensile_strength", "Pa")
       .def(2.0e6)
       .gt(0)

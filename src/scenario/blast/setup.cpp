@@ -30,6 +30,7 @@ BlastSetup BlastSetup::from(const config::Table& t) {
                g.real("plaster_youngs_modulus"), false};
   // The default seal goes with the default skin; a seal asked for without a skin is an error.
   b.plaster.seals = g.boolean("plaster_seals") && b.plaster.thickness > 0;
+  b.plaster.seal_opens_at_break = g.str("plaster_seal_opens") == "strip_break";
   if (g.is_set("plaster_seals") && g.boolean("plaster_seals") && !(b.plaster.thickness > 0))
     throw Error(
         fmt::format("{}: bench.plaster_seals = true needs a skin that can break; allowed with "

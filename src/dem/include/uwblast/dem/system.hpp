@@ -75,6 +75,9 @@ class System {
   /// both its anchors are now: it starts unstressed. Add it once the clumps are placed.
   int add_bond(int a, int b, Vec3 at, BondLaw law);
   const BondSet& bonds() const { return bonds_; }
+  /// Bond k's second anchor relative to its first, in the world (zero when it was made): a
+  /// broken bond's crack opening.
+  Vec3 bond_opening(std::size_t k) const;
 
   /// Rayleigh time of the smallest sphere: pi R sqrt(rho/G) / (0.1631 nu + 0.8766), with rho
   /// the template density (mass / volume); min over the templates in use.
