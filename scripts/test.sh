@@ -31,7 +31,8 @@ suite() {
 (cd build && suite known_failure)
 if [ "${UWBLAST_SKIP_ASAN:-0}" != 1 ]; then
   bash scripts/build.sh asan
-  # Sanitized code is ~3x slower: the slow labels stay in the Release run.
+  # Sanitized code is ~3x slower: the slow labels stay in the Release run, as do the viewer
+  # tests (the outside programs that open the output are not uwblast's code).
   # Open MPI's start-up allocations are not uwblast's leaks: tests/fluid/lsan.supp.
   # intercept_tls_get_addr=0: GCC 12's LeakSanitizer tracks dynamic TLS through __tls_get_addr
   # and, on Debian 12's glibc, can record a bogus block whose scan crashes its tracer ("Tracer
@@ -39,7 +40,7 @@ if [ "${UWBLAST_SKIP_ASAN:-0}" != 1 ]; then
   # blast, depending only on the memory layout). Without it LSan still scans the static TLS.
   (cd build-asan && export ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0:intercept_tls_get_addr=0 \
      UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions="$PWD/../tests/fluid/lsan.supp":print_suppressions=0 &&
-     suite 'slow|known_failure')
+     suite 'slow|viewer|known_failure')
 fi
 if [ "${UWBLAST_SKIP_FUZZ:-0}" != 1 ]; then
   bash scripts/fuzz.sh 30  # the case loader, a fixed budget of 30 s from the corpus

@@ -259,6 +259,11 @@ add_test(NAME vtk.blocks_in_paraview
                  ${CMAKE_CURRENT_BINARY_DIR}/vtk_blocks ${CMAKE_CURRENT_BINARY_DIR}/blast_small)
 set_tests_properties(vtk.blocks_in_paraview PROPERTIES SKIP_RETURN_CODE 77
                      FIXTURES_REQUIRED blast_small_run)
+# Label viewer: the output opened in an outside program (ParaView, Chromium); the Release run
+# only (20 s of the sanitized pass, spent in the viewers: the runs they open are sanitized in
+# the cli, blast and validate tests).
+set_tests_properties(vtk.blocks_in_paraview report.opens_in_browser report.blast_in_browser
+                     PROPERTIES LABELS viewer)
 # The longest of the rest, started first in a fresh build folder (Release and sanitized).
 set_tests_properties(restart.kill9_blast_small PROPERTIES COST 90)
 set_tests_properties(validate.dem restart.exact_blast_small validate.coupling PROPERTIES COST 60)
