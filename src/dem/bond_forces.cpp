@@ -2,6 +2,7 @@
 // order, so the sums are bit-identical for any thread count; the bonds are few (a skin's joints).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -65,6 +66,16 @@ int System::add_bond(int a, int b, Vec3 at, BondLaw law) {
   bonds_.t_break.push_back(std::numeric_limits<double>::infinity());
   bonds_.force.push_back({});
   return static_cast<int>(bonds_.size() - 1);
+}
+
+double System::anchor_mass(int a, int b, Vec3 at) const {
+  double compliance = 0;
+  for (const int c : {a, b}) {
+    if (c < 0) continue;
+    const Vec3& inv_i = cl_.inv_inertia[c];
+    compliance += cl_.inv_mass[c] + norm2(at - cl_.pos[c]) * std::max({inv_i.x, inv_i.y, inv_i.z});
+  }
+  return 1 / compliance;
 }
 
 /// Adds each intact bond's force and torque to its awake clumps; a bond whose spring force

@@ -1,6 +1,6 @@
 // Bonds (dem::BondSet): a hanging sphere carries its weight and breaks at its strength; two
 // bonded free spheres oscillate at the spring's frequency and keep their energy; a bond survives
-// a checkpoint.
+// a checkpoint; stiff strips damped on their anchors' mass keep a held cube's spin stable.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -115,4 +115,35 @@ TEST(DemBonds, CheckpointResumesBitForBit) {
   EXPECT_EQ(a.position()[1].z, b.position()[1].z);
   EXPECT_EQ(a.bonds().force[1].z, b.bonds().force[1].z);
   std::filesystem::remove(path);
+}
+
+// A cube held by six stiff strips at the midpoints of its edges (the front's top row of a 6 mm
+// skin: k = E t = 3e7 N/m), damped at the contacts' ratio zeta = 0.56 (e = 0.12), 1 us steps.
+// The force at an edge's midpoint moves m / 4 of it (1/m + (a^2/2) / (m a^2/6) = 4/m). Damped
+// on that mass, a small spin dies out; damped on m, the spin's explicit damping passes its
+// step's limit (6 strips: 2.4 against 2) and grows without bound.
+TEST(DemBonds, StiffStripsDampedOnTheAnchorMassKeepACubesSpinStable) {
+  const double a = 0.01, k = 3e7, zeta = 0.56;
+  const Vec3 anchors[6] = {{a / 2, a / 2, 0}, {a / 2, -a / 2, 0}, {a / 2, 0, -a / 2},
+                           {0, a / 2, a / 2}, {0, -a / 2, a / 2}, {-a / 2, 0, a / 2}};
+  auto energy_after = [&](bool anchor_damped) {
+    Params p;
+    p.gravity = {};
+    p.dt = 1e-6;
+    System s = concrete(p);
+    s.add_clump(s.add_template(Template::cube_block("block", a, 2100, 2.5e-3, 2.5e-3)), {});
+    const double m = s.mass()[0];
+    for (const Vec3& x : anchors) {
+      EXPECT_NEAR(s.anchor_mass(0, -1, x), m / 4, 1e-12 * m);
+      const double mass = anchor_damped ? s.anchor_mass(0, -1, x) : m;
+      s.add_bond(0, -1, x, {k, 2 * zeta * std::sqrt(k * mass), 1e9});
+    }
+    s.prepare();
+    s.set_velocity(0, {1e-3, 0, 0}, {3, 2, 1});
+    const double e0 = s.energies().total();
+    s.advance(500);  // 0.5 ms: 40 periods of the spin
+    return s.energies().total() / e0;
+  };
+  EXPECT_LT(energy_after(true), 1e-6);
+  EXPECT_GT(energy_after(false), 1e3);
 }

@@ -36,9 +36,11 @@ std::vector<PlasterFace> add_plaster_bonds(dem::System& s, const BenchGeometry& 
   auto face_centre = [&](int c, const Vec3& out) {
     return s.position()[c] + rotate(s.orientation()[c], 0.5 * a * out);
   };
+  // Damped on the anchor's mass with rotation: on the clumps' masses alone the spin of a block
+  // held by six strips (the front's top row) was damped past its explicit step's limit, and a
+  // 6 mm skin burst within 0.08 ms of the shot with no load on it.
   auto bond = [&](int c, int other, const Vec3& at_point, PlasterFace face) {
-    const double m =
-        other < 0 ? s.mass()[c] : s.mass()[c] * s.mass()[other] / (s.mass()[c] + s.mass()[other]);
+    const double m = s.anchor_mass(c, other, at_point);
     s.add_bond(c, other, at_point, {k, 2 * zeta * std::sqrt(k * m), f_break});
     faces.push_back(face);
   };

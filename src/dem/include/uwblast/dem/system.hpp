@@ -74,6 +74,11 @@ class System {
   /// A bond (BondSet) from clump a to clump b (b < 0: to the world) at world point `at`, where
   /// both its anchors are now: it starts unstressed. Add it once the clumps are placed.
   int add_bond(int a, int b, Vec3 at, BondLaw law);
+  /// The mass that a force at world point `at` moves, rotation included, in its worst direction:
+  /// 1 / (sum over a and b (b < 0: the world) of 1/m + r^2 / I_min), r the arm from the centre.
+  /// A bond damped at ratio zeta of it, c = 2 zeta sqrt(k m), damps no mode of its clumps
+  /// beyond zeta (on the clump's mass alone, a cube's spin about an edge strip sees sqrt(3) x).
+  double anchor_mass(int a, int b, Vec3 at) const;
   const BondSet& bonds() const { return bonds_; }
   /// Bond k's second anchor relative to its first, in the world (zero when it was made): a
   /// broken bond's crack opening.
