@@ -51,12 +51,12 @@ void bench_keys(config::Section& root) {
           "study); the stemming plug is then that column above the charge (a DEM box, and with "
           "stemming_solid blocked fluid cells).");
   g.real("plaster_thickness", "m")
-      .def(0.003)
+      .def(0.008)
       .ge(0)
       .le(0.02)
       .doc(
           "Plaster skin on the front and top faces: its thickness t (fitted with burn_rate on "
-          "the 0.8 g peaks: docs/calibration.md, session 18). 0: released at detonation (the "
+          "the 0.8 g peaks: docs/calibration.md, session 19). 0: released at detonation (the "
           "study's model); > 0: a bonded layer, a strip of section t x block_size across each "
           "joint of the face blocks and from each edge block to the bench, breaking at sigma t "
           "block_size (docs/theory.md, \"Plaster skin\").");
@@ -138,7 +138,7 @@ void charge_keys(config::Section& root) {
           "charge.model = vieille: diameter of the powder's grains, taken as spheres burning from "
           "their surface (a fine 3Fg grade, 0.3-0.85 mm).");
   c.real("burn_rate", "m/s")
-      .def(0.017)
+      .def(0.020)
       .gt(0)
       .le(10)
       .doc(
