@@ -112,13 +112,12 @@ PlasterSeal::PlasterSeal(const BenchGeometry& g, const dem::BondSet& bonds,
 bool PlasterSeal::opens(const Patch& p, const dem::System& dem) const {
   const dem::BondSet& bonds = dem.bonds();
   double area = 0;
-  bool broken = false;
   for (const Strip& s : p.strips) {
     if (!bonds.broken[s.bond]) continue;
-    broken = true;
+    if (at_break_) return true;
     area += s.share * block_size_ * norm(dem.bond_opening(s.bond));
   }
-  return broken && (at_break_ || area >= open_area_);
+  return area > 0 && area >= open_area_;
 }
 
 void PlasterSeal::apply(const dem::System& dem, fluid::Solver& fluid) {

@@ -64,9 +64,9 @@ void bench_keys(config::Section& root) {
       .def(true)
       .doc(
           "The skin also seals the fluid: the fluid's faces over each skin block's outer face "
-          "stay closed while every strip on that block's edges holds, so the gas leaves the "
-          "stack only where the skin has cracked (only with plaster_thickness > 0; docs/theory.md, "
-          "\"Plaster skin\").");
+          "stay closed until the skin on that block's edges opens (plaster_seal_opens), so the "
+          "gas leaves the stack only where the skin has cracked (only with plaster_thickness > 0; "
+          "docs/theory.md, \"Plaster skin\").");
   g.string("plaster_seal_opens")
       .def(std::string("strip_break"))
       .one_of({"strip_break", "crack_area"})
