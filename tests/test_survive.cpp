@@ -32,6 +32,24 @@ TEST(Output, FailedAtomicWriteLeavesNoTemporary) {
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
 
+// A kill -9 between the write and the rename leaves NAME.tmpPID; a resumed run removes it (seen
+// once in restart.kill9_blast_small: vtk/blocks_00003.vtu.tmp8249) and nothing else.
+TEST(Output, StaleTemporariesOfAKilledWriteAreRemoved) {
+  const fs::path d = scratch("stale");
+  fs::create_directories(d / "vtk");
+  std::ofstream(d / "vtk" / "blocks_00003.vtu.tmp8249") << "half";
+  std::ofstream(d / "summary.json.tmp17") << "half";
+  std::ofstream(d / "vtk" / "blocks_00003.vtu") << "whole";
+  std::ofstream(d / "notes.tmp") << "the user's";    // no pid: not ours
+  std::ofstream(d / "data.tmp12x") << "the user's";  // not a pid either
+  EXPECT_EQ(output::remove_stale_temporaries(d), 2);
+  EXPECT_FALSE(fs::exists(d / "vtk" / "blocks_00003.vtu.tmp8249"));
+  EXPECT_FALSE(fs::exists(d / "summary.json.tmp17"));
+  EXPECT_TRUE(fs::exists(d / "vtk" / "blocks_00003.vtu"));
+  EXPECT_TRUE(fs::exists(d / "notes.tmp"));
+  EXPECT_TRUE(fs::exists(d / "data.tmp12x"));
+}
+
 TEST(Output, RunFolderIsFreshOrRefused) {
   const fs::path d = scratch("folder");
   output::prepare_run_folder(d, false);  // new: created

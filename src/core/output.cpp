@@ -33,6 +33,23 @@ void atomic_write(const std::filesystem::path& path, const std::string& content)
   if (ec) fail(fmt::format("cannot rename '{}' to '{}': {}", tmp, path.string(), ec.message()));
 }
 
+int remove_stale_temporaries(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+       it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    const std::string ext = it->path().extension().string();  // ".tmp12345"
+    if (ext.size() > 4 && ext.compare(0, 4, ".tmp") == 0 &&
+        ext.find_first_not_of("0123456789", 4) == std::string::npos)
+      stale.push_back(it->path());
+  }
+  int removed = 0;
+  for (const auto& p : stale) removed += fs::remove(p, ec) ? 1 : 0;
+  return removed;
+}
+
 void prepare_run_folder(const std::filesystem::path& dir, bool force) {
   namespace fs = std::filesystem;
   std::error_code ec;

@@ -122,8 +122,11 @@ void Solver::exchange_faces(std::array<std::vector<double>, 3>& a) const {
 }
 
 // hypre takes the owned cells' rows: on one rank the arrays as they are, else packed.
-bool Solver::solve_pressure(double abs_tol, int& iterations, double& residual) {
-  if (!halos_) return psolve_->solve(f_.coeffs, f_.work, f_.q, abs_tol, iterations, residual);
+bool Solver::solve_pressure(double abs_tol, int& iterations, double& residual,
+                            bool keep_preconditioner) {
+  if (!halos_)
+    return psolve_->solve(f_.coeffs, f_.work, f_.q, abs_tol, iterations, residual,
+                          keep_preconditioner);
   constexpr int S = PressureSolver::kStencil;
   auto& h = *halos_;
   h.coeffs.clear(), h.rhs.clear(), h.x.clear();
@@ -131,7 +134,8 @@ bool Solver::solve_pressure(double abs_tol, int& iterations, double& residual) {
     h.coeffs.insert(h.coeffs.end(), &f_.coeffs[c * S], &f_.coeffs[c * S] + S);
     h.rhs.push_back(f_.work[c]), h.x.push_back(f_.q[c]);
   });
-  const bool ok = psolve_->solve(h.coeffs, h.rhs, h.x, abs_tol, iterations, residual);
+  const bool ok =
+      psolve_->solve(h.coeffs, h.rhs, h.x, abs_tol, iterations, residual, keep_preconditioner);
   std::size_t n = 0;
   for_owned([&](int, int, int, std::size_t c) { f_.q[c] = h.x[n++]; });
   exchange_cells(f_.q);

@@ -102,7 +102,7 @@ PressureSolver::~PressureSolver() {
 
 bool PressureSolver::solve(const std::vector<double>& coeffs, const std::vector<double>& rhs,
                            std::vector<double>& x, double abs_tol, int& iterations,
-                           double& residual) {
+                           double& residual, bool keep_preconditioner) {
   auto& m = *impl_;
   double b2 = 0;
   for (double v : rhs) b2 += v * v;
@@ -116,8 +116,9 @@ bool PressureSolver::solve(const std::vector<double>& coeffs, const std::vector<
     iterations = 0, residual = std::sqrt(b2);
     return true;
   }
-  const bool rebuild = m.since_setup >= m.opt.setup_interval ||
-                       m.last_iter > 1.5 * m.iter_after_setup + 2 || !(m.pcg || m.restored);
+  const bool rebuild = !(m.pcg || m.restored) ||
+                       (!keep_preconditioner && (m.since_setup >= m.opt.setup_interval ||
+                                                 m.last_iter > 1.5 * m.iter_after_setup + 2));
   if (m.restored && !rebuild) {
     // After a restart: the hierarchy of the saved run, from the matrix it was built from.
     HYPRE_StructMatrixSetBoxValues(m.A, m.lo, m.hi, kStencil, m.entries, m.setup_coeffs.data());
@@ -150,9 +151,11 @@ bool PressureSolver::solve(const std::vector<double>& coeffs, const std::vector<
   HYPRE_StructPCGGetNumIterations(m.pcg, &it);
   HYPRE_StructPCGGetFinalRelativeResidualNorm(m.pcg, &rel);
   HYPRE_ClearAllErrors();
-  if (m.since_setup == 0) m.iter_after_setup = it;
-  m.last_iter = it;
-  ++m.since_setup;
+  if (!keep_preconditioner) {
+    if (m.since_setup == 0) m.iter_after_setup = it;
+    m.last_iter = it;
+    ++m.since_setup;
+  }
   iterations = it;
   residual = rel * std::sqrt(b2);
   HYPRE_StructVectorGetBoxValues(m.x, m.lo, m.hi, x.data());

@@ -68,18 +68,20 @@ void Solver::project(double dt) {
 }
 
 // Cavitation (par_.vapour_floor): water cannot be pulled below its vapour pressure p_v. The
-// liquid cells (alpha >= 1/2) the solve took below p_v are held there by a penalty
-// K (p - p_v) on their rows, K = 1e3 x the row's diagonal (the matrix stays symmetric positive
-// definite; p lands within about 1e-3 of the neighbours' pull above p_v), and the system is
-// solved again: the flux the neighbours then draw out of a held cell opens a cavity there, which
-// the water-fraction advection carries as gas. A held cell whose cavity would not grow is let
-// go, a free cell below p_v joins; a few passes settle the set. The rows are the owned cells'
-// (a rank's decision needs only its own pressures); the passes stop on every rank together.
+// liquid cells (alpha >= 1/2) the solve took below p_v are held there as Dirichlet rows
+// (p = p_v exactly; their couplings move to the neighbours' right-hand sides, so the matrix stays
+// symmetric positive definite and no worse conditioned: a penalty 1e3 x the diagonal, session
+// 20's way, made an outlying eigenvalue of every held row), and the system is solved again with
+// the same preconditioner: the flux the neighbours then draw out of a held cell opens a cavity
+// there, which the water-fraction advection carries as gas. A held cell whose cavity would not
+// grow is let go, a free cell below p_v joins; a few passes settle the set. Each rank decides
+// its own cells; the flags cross the halo; the passes stop on every rank together.
 bool Solver::hold_vapour_floor(double dt, double tol, int& iterations, double& residual) {
   constexpr int S = PressureSolver::kStencil;
-  constexpr int kMaxPasses = 6;
+  constexpr int kMaxPasses = 6, kLooseSet = 64;
+  constexpr double kLooseTol = 10;
   const double pv = par_.vapour_pressure;
-  held_.assign(grid_.cells(), 0);
+  held_.assign(grid_.cells(), 0.0);
   // Below p_v by more than 0.1 Pa (far above the solve's round-off, so that the set does not
   // follow its noise); a row without a diagonal (no open face, no storage) cannot be held.
   auto liquid_below = [&](std::size_t c) {
@@ -91,40 +93,83 @@ bool Solver::hold_vapour_floor(double dt, double tol, int& iterations, double& r
     if (liquid_below(c)) held_[c] = 1, ++n_held;
   });
   if (comm_.sum_in_rank_order(n_held) == 0) return true;
-  const std::vector<double> diag0 = [&] {
-    std::vector<double> d(grid_.cells());
-    for (std::size_t c = 0; c < d.size(); ++c) d[c] = f_.coeffs[c * S];
-    return d;
-  }();
-  const std::vector<double> rhs0 = f_.work;
+  const std::vector<double> coeffs0 = f_.coeffs, rhs0 = f_.work;
+  const std::size_t cst[3] = {1, std::size_t(nx_), std::size_t(nx_) * ny_};
+  const int n[3] = {nx_, ny_, nz_};
+  // The row of cell c of the original system applied to q, minus its right-hand side: the
+  // volume flux a held cell's cavity takes (0 for a free cell, to the solve's tolerance).
+  auto imbalance = [&](int i, int j, int k, std::size_t c) {
+    const int ijk[3] = {i, j, k};
+    const auto& q = f_.q;
+    double r = coeffs0[c * S] * q[c] - rhs0[c];
+    for (int d = 0; d < 3; ++d) {
+      if (ijk[d] > 0) r += coeffs0[c * S + 1 + d] * q[c - cst[d]];
+      if (ijk[d] < n[d] - 1) r += coeffs0[(c + cst[d]) * S + 1 + d] * q[c + cst[d]];
+    }
+    return r;
+  };
+  // A big set changes a lot at first (in the field bench 70-85 % of a set of thousands lets go
+  // at the first pass): while it changes by more than a tenth, a pass solves to a tolerance
+  // kLooseTol times looser; the last pass, whose set no longer changes, is solved tight. A small
+  // set (most steps: 1-5 cells, settled by one pass) starts tight.
+  bool loose = comm_.sum_in_rank_order(n_held) >= kLooseSet;
   for (int pass = 0; pass < kMaxPasses; ++pass) {
-    n_held = 0;
-    for_owned([&](int, int, int, std::size_t c) {
-      const double K = held_[c] ? 1e3 * diag0[c] : 0.0;
-      f_.coeffs[c * S] = diag0[c] + K;
-      f_.work[c] = rhs0[c] + K * (pv - f_.p[c]);
-      n_held += held_[c];
-    });
+    n_held = hold_rows(coeffs0, rhs0);
     int it = 0;
     double res = 0;
-    const bool ok = solve_pressure(tol, it, res);
+    const bool tight = !loose || pass == kMaxPasses - 1;
+    const bool ok = solve_pressure(tight ? tol : kLooseTol * tol, it, res, true);
     iterations += it, residual = res;
     if (!ok) return false;
-    // A held cell's cavity grows by K (p_v - p) dt this step: one that would grow by less than
-    // 1e-9 of the cell (or shrink) is let go (a margin far above the round-off too).
+    // A held cell's cavity grows by its imbalance times dt this step: one that would grow by
+    // less than 1e-9 of the cell (or shrink) is let go (a margin far above the round-off too).
     double changes = 0;
     for_owned([&](int i, int j, int k, std::size_t c) {
-      const double p_new = f_.p[c] + f_.q[c];
-      if (held_[c] && 1e3 * diag0[c] * (pv - p_new) * dt < 1e-9 * grid_.volume(i, j, k))
+      if (held_[c] != 0 && imbalance(i, j, k, c) * dt < 1e-9 * grid_.volume(i, j, k))
         held_[c] = 0, ++changes;
-      else if (!held_[c] && liquid_below(c))
+      else if (held_[c] == 0 && liquid_below(c))
         held_[c] = 1, ++changes;
     });
-    if (comm_.sum_in_rank_order(changes) == 0) break;
+    changes = comm_.sum_in_rank_order(changes);
+    if (changes == 0 && tight) break;
+    loose = changes > 0.1 * comm_.sum_in_rank_order(n_held);
   }
+  f_.coeffs = coeffs0;
   info_.cavitating_cells = static_cast<int>(comm_.sum_in_rank_order(n_held));
   cavitation_max_cells_ = std::max(cavitation_max_cells_, double(info_.cavitating_cells));
   return true;
+}
+
+// The system of a floor pass: the rows of the cells in held_ become p = p_v (scaled by their
+// diagonal: no outlying eigenvalue), their couplings move to the free rows' right-hand sides;
+// every other row as assembled (coeffs0, rhs0). Returns the owned cells held.
+double Solver::hold_rows(const std::vector<double>& coeffs0, const std::vector<double>& rhs0) {
+  constexpr int S = PressureSolver::kStencil;
+  const double pv = par_.vapour_pressure;
+  const std::size_t cst[3] = {1, std::size_t(nx_), std::size_t(nx_) * ny_};
+  const int n[3] = {nx_, ny_, nz_};
+  exchange_cells(held_);  // a free row next to a held cell of another rank moves its coupling
+  double n_held = 0;
+  for_owned([&](int i, int j, int k, std::size_t c) {
+    double* a = &f_.coeffs[c * S];
+    const double* a0 = &coeffs0[c * S];
+    if (held_[c] != 0) {
+      a[1] = a[2] = a[3] = 0;
+      f_.q[c] = pv - f_.p[c], f_.work[c] = a0[0] * f_.q[c];
+      ++n_held;
+      return;
+    }
+    const int ijk[3] = {i, j, k};
+    double rhs = rhs0[c];
+    for (int d = 0; d < 3; ++d) {
+      a[1 + d] = a0[1 + d];
+      const std::size_t lo = c - cst[d], up = c + cst[d];
+      if (ijk[d] > 0 && held_[lo] != 0) rhs -= a0[1 + d] * (pv - f_.p[lo]), a[1 + d] = 0;
+      if (ijk[d] < n[d] - 1 && held_[up] != 0) rhs -= coeffs0[up * S + 1 + d] * (pv - f_.p[up]);
+    }
+    f_.work[c] = rhs;
+  });
+  return n_held;
 }
 
 // The burn's heat of this step goes to the charge gas by volume (W per m^3 of charge gas), its

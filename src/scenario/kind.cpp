@@ -152,6 +152,8 @@ nlohmann::json run_case(const LoadedCase& c, const RunContext& run_ctx) {
     output::prepare_run_folder(ctx.out_dir, ctx.force);
     output::atomic_write(ctx.out_dir / output::kResolvedCaseFile, ctx.source.resolved);
   }
+  // A killed run can leave an atomic write's temporary behind; its resumption rewrites the file.
+  if (!ctx.resume_from.empty() && ctx.comm.root()) output::remove_stale_temporaries(ctx.out_dir);
   ctx.comm.barrier();  // the folder exists before any rank writes into it
 
   const auto t0 = std::chrono::steady_clock::now();

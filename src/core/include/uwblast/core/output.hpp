@@ -15,6 +15,11 @@ namespace uwb::output {
 /// Write `content` to `path` atomically; creates parent folders.
 void atomic_write(const std::filesystem::path& path, const std::string& content);
 
+/// Remove the temporaries atomic_write() leaves when its process is killed mid-write (NAME.tmpPID,
+/// anywhere under `dir`): a resumed run's folder then holds what the uninterrupted run's holds.
+/// Returns how many were removed. Call it only while no process writes into `dir`.
+int remove_stale_temporaries(const std::filesystem::path& dir);
+
 /// Every run writes its resolved case first under this name (how --force knows a run folder).
 inline constexpr const char* kResolvedCaseFile = "resolved-case.txt";
 

@@ -37,8 +37,12 @@ class PressureSolver {
   /// kStencil values per cell of the own box (cell-major, x fastest; the -d entry of a cell on
   /// the grid's lower boundary is 0), x is the initial guess on entry. Collective. Returns false
   /// when hypre did not converge. `residual` is the final ||b - A x||_2.
+  /// `keep_preconditioner`: a re-solve of a matrix changed in a few rows (the vapour floor's
+  /// passes): the current hierarchy serves it, and the rebuild rule neither counts it nor
+  /// learns from its few iterations.
   bool solve(const std::vector<double>& coeffs, const std::vector<double>& rhs,
-             std::vector<double>& x, double abs_tol, int& iterations, double& residual);
+             std::vector<double>& x, double abs_tol, int& iterations, double& residual,
+             bool keep_preconditioner = false);
 
   /// What decides the coming solves besides their inputs (for checkpoints): the counters of
   /// the rebuild rule and the coefficients the current hierarchy was built from (empty: none

@@ -199,7 +199,8 @@ class Solver {
   RunBox run_faces(int d) const;
   void exchange_cells(std::vector<double>& a) const;
   void exchange_faces(std::array<std::vector<double>, 3>& a) const;
-  bool solve_pressure(double abs_tol, int& iterations, double& residual);
+  bool solve_pressure(double abs_tol, int& iterations, double& residual,
+                      bool keep_preconditioner = false);
   /// f(i, j, k, c) over the owned cells of grid() in cell order (serial: for the sums).
   template <class F>
   void for_owned(F&& f) const {
@@ -245,6 +246,7 @@ class Solver {
   // Projection (projection.cpp).
   void project(double dt);
   bool hold_vapour_floor(double dt, double tol, int& iterations, double& residual);
+  double hold_rows(const std::vector<double>& coeffs0, const std::vector<double>& rhs0);
   struct HeatDensity {
     double gas = 0, contact = 0;  // W per m^3 of charge gas; W per m^3 of solid it wets
     bool any() const { return gas != 0 || contact != 0; }
@@ -286,7 +288,7 @@ class Solver {
   double rho_charge0_ = 1, p_charge0_ = 1, rho_air0_ = 1, p_air0_ = 1;
   double p_charge_ambient_ = 0;  // hydrostatic pressure over the charge gas at t = 0, Pa
   double time_ = 0, dt_prev_ = 0, last_gas_change_ = 0;
-  std::vector<char> held_;           // cavitation: cells held at the vapour pressure in this step
+  std::vector<double> held_;         // cavitation: 1 for a cell held at the vapour pressure
   double cavitation_max_cells_ = 0;  // the most cells held in one step so far
   double heat_step_ = 0, heat_released_ = 0;  // J released in this step, in all
   double contact_heat_step_ = 0;              // J of this step's heat shared by the solid wetted
