@@ -132,7 +132,8 @@ bool Solver::hold_vapour_floor(double dt, double tol, int& iterations, double& r
     });
     changes = comm_.sum_in_rank_order(changes);
     if (changes == 0 && tight) break;
-    loose = changes > 0.1 * comm_.sum_in_rank_order(n_held);
+    const double held_all = comm_.sum_in_rank_order(n_held);
+    loose = loose && held_all >= kLooseSet && changes > 0.1 * held_all;  // once tight, tight
   }
   f_.coeffs = coeffs0;
   info_.cavitating_cells = static_cast<int>(comm_.sum_in_rank_order(n_held));
