@@ -189,6 +189,19 @@ foreach(n 2 3)
                        ENVIRONMENT SERIES_REL=1e-8)
 endforeach()
 set_tests_properties(mpi.field_small_np3 PROPERTIES LABELS "mpi;slow")
+# Black powder on the field bench: a burn for each hole, from when it fires; on 2 ranks its
+# burn's sums (each hole's pressure, its gas's volume) are rank-order sums, as the bubble's.
+add_test(NAME field.black_powder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/field_black_powder.sh
+                                         ${UWB} ${PROJECT_SOURCE_DIR}
+                                         ${CMAKE_CURRENT_BINARY_DIR}/field_black_powder)
+add_test(NAME mpi.field_black_powder_np2
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/field_bp_ranks_np2 2 vtk/fluid.pvd
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/field_small.toml --set run.end_time=0.0055
+                 --set holes.explosive=black_powder --set fluid.pressure_tolerance=1e-12
+                 --set run.vtk_interval=0.002)
+set_tests_properties(mpi.field_black_powder_np2 PROPERTIES LABELS mpi COST 20
+                     ENVIRONMENT SERIES_REL=1e-8)
 # Exact restart (issue 18): stopped at several step boundaries (the settle, the shot's start,
 # its middle, after the late switch), resumed, compared with the run that never stopped.
 function(add_restart_test name script)
@@ -217,6 +230,12 @@ add_restart_test(exact_fluid_tank restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/f
 add_restart_test(exact_field_small restart_exact.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/field_small.toml
                  "1 2 15 30")
 set_tests_properties(restart.exact_field_small PROPERTIES LABELS "restart;slow")
+# With black powder: each hole's gas made so far is in the checkpoint (stops before and after
+# the second hole fires).
+add_restart_test(exact_field_black_powder restart_exact.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/field_small.toml "15 30"
+                 --set holes.explosive=black_powder --set run.end_time=0.007)
+set_tests_properties(restart.exact_field_black_powder PROPERTIES LABELS "restart;slow")
 # The fluid tank on 2 ranks (one checkpoint file a rank), stopped and resumed on 2.
 add_restart_test(exact_fluid_tank_np2 restart_exact.sh ${PROJECT_SOURCE_DIR}/cases/fluid_charge_tank.toml
                  "30" --set fluid.end_time=0.002)

@@ -10,6 +10,7 @@
 #include "uwblast/fluid/solver.hpp"
 #include "uwblast/scenario/blast/charge.hpp"
 #include "uwblast/scenario/blast/charge_model.hpp"
+#include "uwblast/scenario/blast/grain_burn.hpp"
 
 namespace {
 
@@ -170,6 +171,52 @@ TEST(ChargeBurn, HeatLossNeedsSolidToWet) {
   }
   EXPECT_GT(p_end[0], 1e6);
   EXPECT_EQ(p_end[1], p_end[0]);
+}
+
+// A burn for each gas region (a field row's black-powder holes): two sealed boxes of pores side
+// by side, each one hole's region, the left charge twice the right one. Each box's pressure
+// follows its own charge's burn ODE: each hole burns at its own pressure and heats its own gas
+// (one burn shared by the charge gas would give both boxes one pressure). (A delayed region
+// fills water, and a sealed box of water has no pressure of its own: tests/field_small.sh
+// fires the delayed burning hole.)
+TEST(ChargeBurn, EachRegionBurnsItsOwnCharge) {
+  fluid::FluidParams par = Box().par;
+  par.gas_regions[0].center = {0.05, 0.05, 0.05};
+  par.gas_regions[0].size = {0.1, 0.1, 0.1};
+  fluid::GasRegion right = par.gas_regions[0];
+  right.center.x = 0.175;
+  par.gas_regions.push_back(right);
+  par.obstacles.push_back({{0.1, 0, 0}, {0.125, 0.1, 0.1}});  // the wall between them
+  fluid::Solver fluid(Grid::uniform({0, 0, 0}, {0.225, 0.1, 0.1}, {9, 4, 4}), par);
+  std::fill(fluid.eps().begin(), fluid.eps().end(), 0.5);
+  Explosive bp;
+  const double v_gas = 0.5 * 1e-3, RT = gas_constant(bp) * 2300;
+  const double p0 = fluid.start_charge(par.p_atm / RT, 0.0);
+  const double at_start = p0 * v_gas / RT, a = 0.01, n = 0.5, r_grain = 0.3e-3;
+  const double gas_mass[2] = {bp.gas_mass_fraction * 10e-3, bp.gas_mass_fraction * 5e-3};
+  RegionGrainBurns burns;
+  for (int k = 0; k < 2; ++k)
+    burns.regions.push_back({gas_mass[k], at_start, RT / (bp.gamma - 1), r_grain, a, n});
+  fluid.set_charge_burn({burns, false, true});
+  auto box_pressure = [&](int i_lo) {  // the mean over a box's 4 x 4 x 4 cells
+    double sum = 0;
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 4; ++j)
+        for (int i = i_lo; i < i_lo + 4; ++i) sum += fluid.pressure()[fluid.grid().index(i, j, k)];
+    return sum / 64;
+  };
+  for (double t : {2e-3, 5e-3}) {
+    while (fluid.time() < t - 1e-12) fluid.step(t - fluid.time());
+    for (int b = 0; b < 2; ++b) {
+      const double p_ode =
+          ode_pressure(t, gas_mass[b], at_start / gas_mass[b], RT, v_gas, a, n, r_grain);
+      EXPECT_NEAR(box_pressure(5 * b), p_ode, 2e-3 * p_ode) << "box " << b << ", t = " << t;
+      EXPECT_NEAR(fluid.region_mass_added()[b], p_ode * v_gas / RT - at_start,
+                  3e-3 * p_ode * v_gas / RT)
+          << "box " << b << ", t = " << t;
+    }
+    EXPECT_GT(box_pressure(0), 1.5 * box_pressure(5)) << "t = " << t;
+  }
 }
 
 TEST(ChargeBurn, VieilleRefusesAChargeThatCannotFillItsRegion) {

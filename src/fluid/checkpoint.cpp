@@ -31,6 +31,7 @@ void Solver::visit_state(Self& s, Visit&& visit) {
                          {"dp_prev", &f.dp_prev}})
     visit(name, *v, Extent::fixed);
   visit("source", f.S, Extent::fixed);
+  visit("region_mass_added", s.region_mass_added_, Extent::fixed);
   for (int d = 0; d < 3; ++d) visit(std::string("u_") + kAxis[d], f.uf[d], Extent::fixed);
   for (auto [name, v] : {std::pair{"nu_max", &s.nu_max_},
                          {"volume_norm", &s.volume_norm_},

@@ -47,7 +47,9 @@ void Solver::update_properties() {
 ChargeBurn constant_heat(double energy, double duration) {
   return {[energy, duration](const BurnInput& in) {
             const double left = std::min(in.time + in.dt, duration) - in.time;
-            return BurnStep{duration > 0 ? energy * std::max(0.0, left) / duration : 0.0, 0.0};
+            BurnStep s;
+            s.heat = duration > 0 ? energy * std::max(0.0, left) / duration : 0.0;
+            return s;
           },
           false};
 }
@@ -55,13 +57,18 @@ ChargeBurn constant_heat(double energy, double duration) {
 // The charge's burn over [t, t + dt], from the state at t.
 void Solver::burn(double dt) {
   heat_step_ = mass_step_ = contact_heat_step_ = 0;
+  std::fill(region_heat_step_.begin(), region_heat_step_.end(), 0.0);
+  std::fill(region_mass_step_.begin(), region_mass_step_.end(), 0.0);
   if (!par_.charge_burn) return;
-  BurnInput in{time_, dt, charge_mean_pressure(), heat_released_, mass_added_};
+  BurnInput in;
+  in.time = time_, in.dt = dt, in.pressure = charge_mean_pressure();
+  in.heat_released = heat_released_, in.mass_added = mass_added_;
   if (par_.charge_burn.needs_contact) {
     in.gas_volume = charge_gas_volume();
     in.gas_mass = charge_gas_mass();
     charge_solid_contact(in.solid_contact, in.contact_speed);
   }
+  if (par_.charge_burn.per_region) in.regions = region_burn_inputs();
   const BurnStep b = par_.charge_burn.step(in);
   if (!(b.mass >= 0 && std::isfinite(b.heat) && std::isfinite(b.mass) &&
         std::isfinite(b.contact_heat)))
@@ -70,6 +77,7 @@ void Solver::burn(double dt) {
         "t = {} s",
         b.heat, b.contact_heat, b.mass, time_));
   heat_step_ = b.heat, mass_step_ = b.mass, contact_heat_step_ = b.contact_heat;
+  if (par_.charge_burn.per_region) take_region_burn(b);
 }
 
 // Heated gas is lighter at a given pressure: move the charge's adiabat so that its mass is what
@@ -80,6 +88,8 @@ void Solver::conserve_charge_mass(double mass_target) {
   update_properties();
   heat_released_ += heat_step_ + contact_heat_step_;
   mass_added_ += mass_step_;
+  for (std::size_t r = 0; r < region_mass_step_.size(); ++r)
+    region_mass_added_[r] += region_mass_step_[r];
 }
 
 // A serial sum in cell order (then rank order): it sets the charge's adiabat (a physics input).

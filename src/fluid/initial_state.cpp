@@ -62,6 +62,8 @@ void Solver::initialise() {
   fill_water_and_gas();
   regions_fired_ = std::count_if(par_.gas_regions.begin(), par_.gas_regions.end(),
                                  [](const GasRegion& r) { return r.start_time <= 0; });
+  for (auto* v : {&region_heat_step_, &region_mass_step_, &region_mass_added_})
+    v->assign(par_.gas_regions.size(), 0.0);
   set_gas_references();
   initialise_pressure();
 }

@@ -170,6 +170,10 @@ double Solver::hold_rows(const std::vector<double>& coeffs0, const std::vector<d
 Solver::HeatDensity Solver::heat_power_density(double dt) const {
   HeatDensity h;
   if (heat_step_ == 0 && contact_heat_step_ == 0) return h;
+  if (par_.charge_burn.per_region) {  // each region's heat to its own gas (no contact heat)
+    h.region_gas = region_heat_density(dt);
+    return h;
+  }
   double gas = 0, contact = 0;
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (f_.solid[c]) return;
@@ -222,7 +226,8 @@ void Solver::assemble_cells(double dt, const HeatDensity& heat) {
     rhs[c] = diag * f_.p[c] - V * (f_.eps[c] - f_.eps_old[c]) / dt;  // deps/dt after the clip
     if (heat.any() && f_.tag[c] > 0 && f_.alpha[c] < 1) {
       const double expand = (g_charge - 1) / (g_charge * std::max(f_.p[c], kPressureFloor));
-      rhs[c] += expand * heat.gas * f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * V;
+      const double gas = heat.gas_power(heat.region_gas.empty() ? 0 : charge_region_of(i, j, k));
+      rhs[c] += expand * gas * f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * V;
       if (heat.contact != 0)
         rhs[c] += expand * heat.contact * f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * V;
     }

@@ -14,6 +14,7 @@
 #include "uwblast/core/progress.hpp"
 #include "uwblast/dem/case_section.hpp"
 #include "uwblast/scenario/blast/charge.hpp"
+#include "uwblast/scenario/blast/grain_burn.hpp"
 #include "uwblast/scenario/field/bubble_size.hpp"
 #include "uwblast/scenario/field/output.hpp"
 #include "uwblast/scenario/field/setup.hpp"
@@ -64,13 +65,67 @@ std::optional<Settled> settle(const FieldSetup& f, const std::vector<Fragment>& 
   return Settled{d.position(), d.orientation()};
 }
 
-// Each hole's gas from the pores of its region at t = 0 (the first hole sets the charge gas's
-// adiabat; the later ones take their pressure on it).
+// A detonating hole's gas from the pores of its region at t = 0 (the first hole sets the charge
+// gas's adiabat; the later ones take their pressure on it).
+nlohmann::json detonating_hole(const FieldSetup& f, int k, const fluid::ChargeFill& fill,
+                               fluid::Solver& fl) {
+  const FieldBench& b = f.bench;
+  const double share = region_energy_share(f, fill.pore_volume, fill.ambient_pressure);
+  const blast::ChargeState st =
+      blast::charge_state(b.explosive->products(), b.charge_mass, share, fill.pore_volume);
+  if (k == 0)
+    fl.start_charge(st.density, st.pressure);
+  else
+    fl.set_region_pressure(std::size_t(k), st.pressure);
+  log::info(
+      "field: hole {} at {:.0f} ms: E = {:.3g} MJ ({:.3g} m Q) in {:.3g} m^3 of pores ({:.3g} "
+      "m^3 region, {} cells) under {:.3g} kPa of water: p0 = {:.3g} MPa",
+      k, 1e3 * k * b.delay, 1e-6 * st.energy, share, fill.pore_volume, fill.region_volume,
+      fill.cells, 1e-3 * fill.ambient_pressure, 1e-6 * st.pressure);
+  return {{"energy_J", st.energy}, {"energy_share", share}, {"pressure_Pa", st.pressure}};
+}
+
+// A black-powder hole: its region starts with products at the water's pressure and the flame
+// temperature (they count as the first part burnt); its grains burn from when it fires, at its
+// own bubble's pressure (the laboratory's Vieille charge, hole by hole).
+nlohmann::json burning_hole(const FieldSetup& f, int k, const fluid::ChargeFill& fill,
+                            fluid::Solver& fl, blast::RegionGrainBurns& burns) {
+  const FieldBench& b = f.bench;
+  const blast::Explosive gas = b.explosive->products();
+  const double R = blast::gas_constant(gas), T = f.grains.flame_temperature;
+  const double gas_mass = gas.gas_mass_fraction * b.charge_mass;
+  const double p0 =
+      k == 0 ? fl.start_charge(fill.ambient_pressure / (R * T), 0.0) : fill.ambient_pressure;
+  if (k > 0) fl.set_region_pressure(std::size_t(k), p0);
+  const double at_start = p0 * fill.pore_volume / (R * T);
+  if (!(at_start < gas_mass))
+    throw Error(fmt::format(
+        "field: hole {}'s {:.3g} kg of black-powder gas do not fill its region's {:.3g} m^3 of "
+        "pores at {:.3g} kPa and {:.0f} K; raise holes.charge_mass or make holes.region_radius "
+        "smaller",
+        k, gas_mass, fill.pore_volume, 1e-3 * p0, T));
+  const double heat_per_kg = R / (gas.gamma - 1) * T;
+  burns.regions.push_back({gas_mass, at_start, heat_per_kg, 0.5 * f.grains.grain_diameter,
+                           f.grains.burn_rate, f.grains.burn_rate_exponent});
+  log::info(
+      "field: hole {} at {:.0f} ms: {:.3g} kg of gas at {:.0f} K, E = {:.3g} MJ, burning from "
+      "{:.3g} mm grains at {:.3g} mm/s (p / 0.1 MPa)^{:.2g}, in {:.3g} m^3 of pores under {:.3g} "
+      "kPa of water",
+      k, 1e3 * k * b.delay, gas_mass, T, 1e-6 * gas_mass * heat_per_kg,
+      1e3 * f.grains.grain_diameter, 1e3 * f.grains.burn_rate, f.grains.burn_rate_exponent,
+      fill.pore_volume, 1e-3 * fill.ambient_pressure);
+  return {{"energy_J", gas_mass * heat_per_kg},
+          {"pressure_Pa", p0},
+          {"gas_mass_kg", gas_mass},
+          {"gas_at_fill_kg", at_start}};
+}
+
+// Each hole's charge from the pores of its region at t = 0.
 nlohmann::json place_charges(const FieldSetup& f, CoupledDriver& drv, fluid::Solver& fl) {
   drv.prime_fraction();
   const FieldBench& b = f.bench;
-  const blast::Explosive gas = b.explosive->products();
   nlohmann::json holes = nlohmann::json::array();
+  blast::RegionGrainBurns burns;
   for (int k = 0; k < b.holes; ++k) {
     fluid::ChargeFill fill = fl.region_fill(std::size_t(k));
     // The first hole's cells hold its placeholder gas: the water column's pressure on them is
@@ -81,24 +136,23 @@ nlohmann::json place_charges(const FieldSetup& f, CoupledDriver& drv, fluid::Sol
           "field: hole {}'s gas region reaches no open fluid cell; refine fluid.fine_cell or "
           "enlarge holes.region_radius",
           k));
-    const double share = region_energy_share(f, fill.pore_volume, fill.ambient_pressure);
-    const blast::ChargeState st = blast::charge_state(gas, b.charge_mass, share, fill.pore_volume);
-    if (k == 0)
-      fl.start_charge(st.density, st.pressure);
-    else
-      fl.set_region_pressure(std::size_t(k), st.pressure);
-    log::info(
-        "field: hole {} at {:.0f} ms: E = {:.3g} MJ ({:.3g} m Q) in {:.3g} m^3 of pores ({:.3g} "
-        "m^3 region, {} cells) under {:.3g} kPa of water: p0 = {:.3g} MPa",
-        k, 1e3 * k * b.delay, 1e-6 * st.energy, share, fill.pore_volume, fill.region_volume,
-        fill.cells, 1e-3 * fill.ambient_pressure, 1e-6 * st.pressure);
-    holes.push_back({{"t_fire_ms", 1e3 * k * b.delay},
-                     {"energy_J", st.energy},
-                     {"energy_share", share},
-                     {"pressure_Pa", st.pressure},
-                     {"pore_volume_m3", fill.pore_volume},
-                     {"region_volume_m3", fill.region_volume}});
+    nlohmann::json h = b.explosive->detonates ? detonating_hole(f, k, fill, fl)
+                                              : burning_hole(f, k, fill, fl, burns);
+    h["t_fire_ms"] = 1e3 * k * b.delay;
+    h["pore_volume_m3"] = fill.pore_volume, h["region_volume_m3"] = fill.region_volume;
+    holes.push_back(h);
   }
+  if (!burns.regions.empty()) fl.set_charge_burn({burns, false, true});
+  return holes;
+}
+
+// A burning hole's share of its gas made so far (the fill's products counted).
+nlohmann::json burnt_shares(nlohmann::json holes, const fluid::Solver& fl) {
+  for (std::size_t k = 0; k < holes.size(); ++k)
+    if (holes[k].contains("gas_mass_kg"))
+      holes[k]["burnt_fraction"] =
+          (holes[k]["gas_at_fill_kg"].get<double>() + fl.region_mass_added()[k]) /
+          holes[k]["gas_mass_kg"].get<double>();
   return holes;
 }
 
@@ -236,7 +290,8 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
   nlohmann::json s = rec.finish(drv, dem, fluid);
   s.update(design_keys(f, frags));
   s["holes_fired"] = fluid.regions_fired();
-  s["hole_charges"] = holes;
+  s["hole_charges"] = burnt_shares(holes, fluid);
+  s["charge_heat_released_J"] = fluid.charge_heat_released();
   s["cells"] = fluid.global_grid().cells();
   s["end_time_s"] = fluid.time();
   s["fluid_steps"] = drv.fluid_steps();
@@ -255,9 +310,6 @@ nlohmann::json run(const config::Table& c, const RunContext& ctx) {
 
 void check(const config::Table& c, CaseCheck& k) {
   const auto &h = c.sub("holes"), &r = c.sub("rock"), &b = c.sub("bench");
-  k.require(explosive(h.str("explosive")).detonates, h, "explosive",
-            "black_powder deflagrates: the field bench has no burn per hole yet (the laboratory's "
-            "kind = \"blast\" has it); allowed here: anfo, emulsion");
   k.require(h.real("region_radius") >= 1.5 * c.real("fluid.fine_cell") * (1 - 1e-9), h,
             "region_radius",
             fmt::format("the gas region needs at least 1.5 fine cells ({:g} m)",

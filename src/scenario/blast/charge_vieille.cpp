@@ -11,32 +11,38 @@
 #include "uwblast/core/error.hpp"
 #include "uwblast/scenario/blast/charge.hpp"
 #include "uwblast/scenario/blast/charge_model.hpp"
+#include "uwblast/scenario/blast/grain_burn.hpp"
 
 namespace uwb::scenario::blast {
-namespace {
 
-constexpr double kReferencePressure = 1e5;  // Pa: the burn rate a is given at 0.1 MPa
+double GrainBurn::gas_made(double pressure, double made, double dt) const {
+  const double z = std::min(1.0, (gas_at_start + made) / gas_mass);
+  if (z >= 1) return 0;
+  const double r = rate * std::pow(std::max(pressure, 0.0) / kReferencePressure, exponent);
+  const double xi = std::cbrt(1 - z);
+  const double xi_next = std::max(0.0, xi - r * dt / grain_radius);
+  return gas_mass * (xi * xi * xi - xi_next * xi_next * xi_next);
+}
 
-/// The burn of spherical grains as a pure function of the gas made so far (so that a restart
-/// repeats it): the unburnt radius fraction xi = (1 - z)^(1/3) of the burnt fraction z recedes
-/// by r dt / (d/2) over a step at the step's starting pressure (exact at constant pressure).
-struct GrainBurn {
-  double gas_mass;        // kg, of the whole charge
-  double gas_at_start;    // kg, in the region at t = 0
-  double heat_per_kg;     // J/kg: c_v T_flame
-  double grain_radius;    // m
-  double rate, exponent;  // a (m/s at 0.1 MPa), n
+fluid::BurnStep GrainBurn::operator()(const fluid::BurnInput& in) const {
+  fluid::BurnStep s;
+  s.mass = gas_made(in.pressure, in.mass_added, in.dt);
+  s.heat = s.mass * heat_per_kg;
+  return s;
+}
 
-  fluid::BurnStep operator()(const fluid::BurnInput& in) const {
-    const double z = std::min(1.0, (gas_at_start + in.mass_added) / gas_mass);
-    if (z >= 1) return {};
-    const double r = rate * std::pow(std::max(in.pressure, 0.0) / kReferencePressure, exponent);
-    const double xi = std::cbrt(1 - z);
-    const double xi_next = std::max(0.0, xi - r * in.dt / grain_radius);
-    const double dm = gas_mass * (xi * xi * xi - xi_next * xi_next * xi_next);
-    return {dm * heat_per_kg, dm};
+fluid::BurnStep RegionGrainBurns::operator()(const fluid::BurnInput& in) const {
+  fluid::BurnStep s;
+  for (std::size_t r = 0; r < in.regions.size(); ++r) {
+    const GrainBurn& g = regions.at(r);
+    const double dm = g.gas_made(in.regions[r].pressure, in.regions[r].mass_added, in.dt);
+    s.region_mass.push_back(dm);
+    s.region_heat.push_back(dm * g.heat_per_kg);
   }
-};
+  return s;
+}
+
+namespace {
 
 // Transport properties of hot black-powder products (CO2, N2, CO, H2O at 1500-2300 K, orders):
 // thermal conductivity, viscosity and Prandtl number.
@@ -100,10 +106,10 @@ class VieilleCharge final : public ChargeModel {
                            p_.burn_rate, p_.burn_rate_exponent};
     if (p_.heat_loss)
       fluid.set_charge_burn(
-          {CooledGrainBurn{grains, {p_.block_size, p_.wall_temperature, R, R / (gamma - 1)}},
-           true});
+          {CooledGrainBurn{grains, {p_.block_size, p_.wall_temperature, R, R / (gamma - 1)}}, true,
+           false});
     else
-      fluid.set_charge_burn({grains, false});
+      fluid.set_charge_burn({grains, false, false});
     const double t_burn = 0.5 * p_.grain_diameter / p_.burn_rate;
     out.description = fmt::format(
         ", products at {:.0f} K; grains of {:.2g} mm at {:.3g} mm/s (p / 0.1 MPa)^{:.2g} (burnt "

@@ -4,6 +4,7 @@
 #include "uwblast/dem/case_section.hpp"
 #include "uwblast/fluid/case_section.hpp"
 #include "uwblast/scenario/blast/charge_model.hpp"
+#include "uwblast/scenario/blast/grain_burn.hpp"
 #include "uwblast/scenario/blast/setup.hpp"
 #include "uwblast/scenario/restart.hpp"
 
@@ -130,35 +131,7 @@ void charge_keys(config::Section& root) {
       .doc(
           "charge.model = constant_burn: the time over which the energy beyond the ambient gas's "
           "is released (calibrated with eta on 0.8 g).");
-  c.real("grain_diameter", "m")
-      .def(0.6e-3)
-      .gt(0)
-      .le(0.01)
-      .doc(
-          "charge.model = vieille: diameter of the powder's grains, taken as spheres burning from "
-          "their surface (a fine 3Fg grade, 0.3-0.85 mm).");
-  c.real("burn_rate", "m/s")
-      .def(0.020)
-      .gt(0)
-      .le(10)
-      .doc(
-          "charge.model = vieille: a of Vieille's law r = a (p / 0.1 MPa)^n, the linear burn rate "
-          "at 0.1 MPa (compacted black powder: of the order of 1 cm/s; the burn-rate knob, "
-          "fitted on the 0.8 g front with the flat-faced block and the sealing skin).");
-  c.real("burn_rate_exponent", "-")
-      .def(0.5)
-      .ge(0)
-      .le(1.5)
-      .doc(
-          "charge.model = vieille: n of Vieille's law (1/2 for black powder: Sarrau's law of the "
-          "classical interior ballistics).");
-  c.real("flame_temperature", "K")
-      .def(2300)
-      .gt(300)
-      .le(5000)
-      .doc(
-          "charge.model = vieille: temperature at which the products leave the burning grain "
-          "(black powder: 2000-2500 K); each kilogram of gas made brings c_v T of energy.");
+  declare_grain_burn_keys(c, "charge.model = vieille: ");
   c.boolean("heat_loss")
       .def(false)
       .doc(

@@ -1,5 +1,7 @@
 #include "uwblast/scenario/blast/setup.hpp"
 
+#include "uwblast/scenario/blast/grain_burn.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -46,14 +48,11 @@ BlastSetup BlastSetup::from(const config::Table& t) {
   b.charge_mass = c.real("mass");
   b.eta = c.real("eta");
   b.charge_model = c.str("model");
-  b.charge_params = {c.real("burn_time"),
-                     c.real("grain_diameter"),
-                     c.real("burn_rate"),
-                     c.real("burn_rate_exponent"),
-                     c.real("flame_temperature"),
-                     c.boolean("heat_loss"),
-                     G.block_size,
-                     t.real("fluid.air_temperature")};
+  b.charge_params.burn_time = c.real("burn_time");
+  read_grain_burn_keys(c, b.charge_params);
+  b.charge_params.heat_loss = c.boolean("heat_loss");
+  b.charge_params.block_size = G.block_size;
+  b.charge_params.wall_temperature = t.real("fluid.air_temperature");
   // Each model's own keys; a key set for another model is a warning.
   const bool burns_constant = b.charge_model == "constant_burn",
              vieille = b.charge_model == "vieille";

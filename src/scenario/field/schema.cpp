@@ -4,6 +4,7 @@
 #include "uwblast/cfddem/case_section.hpp"
 #include "uwblast/dem/case_section.hpp"
 #include "uwblast/fluid/case_section.hpp"
+#include "uwblast/scenario/blast/grain_burn.hpp"
 #include "uwblast/scenario/field/setup.hpp"
 #include "uwblast/scenario/restart.hpp"
 
@@ -46,9 +47,10 @@ void hole_keys(config::Section& root) {
       .def(std::string("emulsion"))
       .one_of(explosive_names())
       .doc(
-          "The explosive (docs/theory.md, \"Field-scale inputs\"): anfo or emulsion (they "
-          "detonate: the gas at once); black_powder deflagrates, which needs the charge issue's "
-          "burn per hole and is refused here for now.");
+          "The explosive (docs/theory.md, \"Field-scale inputs\"): anfo or emulsion detonate "
+          "(each hole's gas at once, with eta and region_energy); black_powder deflagrates: "
+          "each hole's grains burn at Vieille's rate at its own bubble's pressure, the products "
+          "at the flame temperature (the laboratory's charge.model = vieille, hole by hole).");
   h.real("eta", "-")
       .def(0.38)
       .gt(0)
@@ -70,6 +72,7 @@ void hole_keys(config::Section& root) {
       .doc(
           "Radius of the energy-equivalent gas region on each hole's axis (a modelling choice, "
           "as the laboratory's charge_radius: at least a fine cell and a half).");
+  blast::declare_grain_burn_keys(h, "explosive = black_powder: ");
 }
 
 void rock_keys(config::Section& root) {

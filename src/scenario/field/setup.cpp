@@ -5,8 +5,10 @@
 #include <cmath>
 
 #include "uwblast/core/error.hpp"
+#include "uwblast/core/log.hpp"
 #include "uwblast/fluid/case_section.hpp"
 #include "uwblast/scenario/blast/charge.hpp"
+#include "uwblast/scenario/blast/grain_burn.hpp"
 
 namespace uwb::scenario::field {
 
@@ -23,11 +25,6 @@ FieldBench bench_of(const config::Table& t) {
   b.hole_diameter = h.real("diameter"), b.charge_mass = h.real("charge_mass");
   b.delay = h.real("delay"), b.region_radius = h.real("region_radius");
   b.explosive = &explosive(h.str("explosive"));
-  if (!b.explosive->detonates)
-    throw Error(fmt::format(
-        "{}: key 'explosive' = \"{}\": it deflagrates, and the field bench has no burn per hole "
-        "yet (the laboratory's kind = \"blast\" has it); allowed here: anfo, emulsion",
-        h.where("explosive"), h.str("explosive")));
   if (b.burden >= b.zone_depth())
     throw Error(fmt::format("{}: key 'broken_depth' = {:g} m must exceed the burden {:g} m",
                             g.where("broken_depth"), b.zone_depth(), b.burden));
@@ -52,6 +49,19 @@ FieldSetup FieldSetup::from(const config::Table& t) {
   s.bench = bench_of(t);
   s.eta = t.real("holes.eta");
   s.bubble_equivalent = t.str("holes.region_energy") == "bubble";
+  const auto& h = t.sub("holes");
+  blast::read_grain_burn_keys(h, s.grains);
+  // A detonating explosive's keys and a burning one's; a key of the other kind is a warning.
+  const bool burns = !s.bench.explosive->detonates;
+  for (const auto& [key, used] : {std::pair{"eta", !burns},
+                                  {"region_energy", !burns},
+                                  {"grain_diameter", burns},
+                                  {"burn_rate", burns},
+                                  {"burn_rate_exponent", burns},
+                                  {"flame_temperature", burns}})
+    if (!used && h.is_set(key))
+      log::warn("{}: key 'holes.{}' has no effect with holes.explosive = \"{}\"", h.where(key), key,
+                s.bench.explosive->name);
   s.sizes = sizes_of(t, s.bench, s.kuz_ram_sizes);
   const auto& r = t.sub("rock");
   s.x_min = r.real("x_min"), s.x_max = r.real("x_max");

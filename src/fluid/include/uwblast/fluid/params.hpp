@@ -43,6 +43,13 @@ struct GasRegion {
 /// a pure function of that state, so that a restarted run repeats it exactly. Each cell's charge
 /// gas takes its share of the heat (by gas volume) and expands by (gamma - 1) / (gamma p) per
 /// joule; the charge gas's density then follows its mass, the old plus `mass` (docs/theory.md).
+/// With ChargeBurn::per_region: one fired gas region's part of the charge gas, the charge gas
+/// whose cell lies nearest the region's centre (a delayed hole burns and heats its own bubble,
+/// not the older ones it may touch).
+struct RegionBurnInput {
+  double pressure = 0;    // mean pressure of its charge gas, Pa (0: it holds none)
+  double mass_added = 0;  // kg its burn made so far
+};
 struct BurnInput {
   double time = 0, dt = 0;                   // s: the step [time, time + dt]
   double pressure = 0;                       // mean pressure of the charge gas, Pa
@@ -51,6 +58,7 @@ struct BurnInput {
   // the solid volume it wets, sum c (1 - alpha) (1 - eps) V (m^3), and its mean speed there,
   // weighted alike (m/s).
   double gas_volume = 0, gas_mass = 0, solid_contact = 0, contact_speed = 0;
+  std::vector<RegionBurnInput> regions;  // ChargeBurn::per_region: the fired regions, in order
 };
 struct BurnStep {
   double heat = 0;  // J over the step, shared by the charge gas's volume
@@ -58,10 +66,14 @@ struct BurnStep {
   // J over the step (< 0: a loss) shared by the solid the gas wets, c (1 - alpha) (1 - eps) V:
   // a heat exchange with the particles stays in the pores.
   double contact_heat = 0;
+  // ChargeBurn::per_region: J and kg of each fired region's burn over the step, one per
+  // BurnInput::regions (then heat and mass stay 0: each region's heat goes to its own gas).
+  std::vector<double> region_heat, region_mass;
 };
 struct ChargeBurn {
   std::function<BurnStep(const BurnInput&)> step;
   bool needs_contact = false;  // fill BurnInput's gas and contact fields (three more sums a step)
+  bool per_region = false;     // a burn for each gas region (BurnInput::regions)
   explicit operator bool() const { return static_cast<bool>(step); }
 };
 

@@ -136,6 +136,8 @@ class Solver {
   void charge_solid_contact(double& solid_volume, double& mean_speed) const;
   double charge_heat_released() const { return heat_released_; }  // J so far
   double charge_mass_added() const { return mass_added_; }        // kg of gas the burn made
+  /// kg of gas each gas region's own burn made so far (ChargeBurn::per_region; else zeros).
+  const std::vector<double>& region_mass_added() const { return region_mass_added_; }
   double alpha_min() const;
   double alpha_max() const;
 
@@ -229,6 +231,11 @@ class Solver {
   void update_properties();
   void burn(double dt);
   void conserve_charge_mass(double mass_before);
+  // A burn for each gas region (region_burn.cpp).
+  std::size_t charge_region_of(int i, int j, int k) const;  // the fired region nearest the cell
+  std::vector<RegionBurnInput> region_burn_inputs() const;
+  void take_region_burn(const BurnStep& b);
+  std::vector<double> region_heat_density(double dt) const;
   // Time-step control (time_step.cpp).
   double choose_dt(double dt_cap) const;
   void check_dt(double dt) const;
@@ -248,8 +255,12 @@ class Solver {
   bool hold_vapour_floor(double dt, double tol, int& iterations, double& residual);
   double hold_rows(const std::vector<double>& coeffs0, const std::vector<double>& rhs0);
   struct HeatDensity {
-    double gas = 0, contact = 0;  // W per m^3 of charge gas; W per m^3 of solid it wets
-    bool any() const { return gas != 0 || contact != 0; }
+    double gas = 0, contact = 0;     // W per m^3 of charge gas; W per m^3 of solid it wets
+    std::vector<double> region_gas;  // per_region: W per m^3 of each fired region's charge gas
+    bool any() const { return gas != 0 || contact != 0 || !region_gas.empty(); }
+    double gas_power(std::size_t region) const {
+      return region_gas.empty() ? gas : region_gas[region];
+    }
   };
   HeatDensity heat_power_density(double dt) const;
   void secant_compressibility(double ratio_dt, bool heated);
@@ -295,6 +306,8 @@ class Solver {
   double heat_step_ = 0, heat_released_ = 0;  // J released in this step, in all
   double contact_heat_step_ = 0;              // J of this step's heat shared by the solid wetted
   double mass_step_ = 0, mass_added_ = 0;     // kg of charge gas made in this step, in all
+  // ChargeBurn::per_region: each gas region's heat and gas made in this step, gas made in all.
+  std::vector<double> region_heat_step_, region_mass_step_, region_mass_added_;
   long long steps_ = 0;
   long long regions_fired_ = 0;  // gas regions holding their gas (FluidParams order)
   double fire_step_limit_ = 0;   // > 0: the step after a region fired (its first-step limit)

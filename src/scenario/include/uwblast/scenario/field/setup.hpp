@@ -11,6 +11,7 @@
 #include "uwblast/core/schema.hpp"
 #include "uwblast/dem/system.hpp"
 #include "uwblast/fluid/params.hpp"
+#include "uwblast/scenario/blast/charge_model.hpp"
 #include "uwblast/scenario/field/bench.hpp"
 #include "uwblast/scenario/field/fragmentation.hpp"
 #include "uwblast/scenario/field/rock_mass.hpp"
@@ -21,15 +22,16 @@ void add_field_schema(config::Section& root);
 
 struct FieldSetup {
   FieldBench bench;
-  double eta = 0;                 // share of the heat in the bubble
-  bool bubble_equivalent = true;  // holes.region_energy = "bubble" (else "eta")
-  RosinRammler sizes;             // the fragments' sizes (Kuz-Ram unless given)
-  bool kuz_ram_sizes = true;      // sizes from the design (else blocks.x50, blocks.uniformity)
-  double x_min = 0, x_max = 0;    // m, the sizes the model keeps
-  double joint_aperture = 0;      // m, the open joints between fragments
-  std::uint64_t seed = 1;         // of the partition of the broken zone
-  dem::Material rock;             // elastic constants
-  dem::Interaction rock_contact;  // block-block and block-rock
+  double eta = 0;                   // share of the heat in the bubble
+  bool bubble_equivalent = true;    // holes.region_energy = "bubble" (else "eta")
+  blast::ChargeModelParams grains;  // a deflagrating explosive's grain burn (holes.grain_*)
+  RosinRammler sizes;               // the fragments' sizes (Kuz-Ram unless given)
+  bool kuz_ram_sizes = true;        // sizes from the design (else blocks.x50, blocks.uniformity)
+  double x_min = 0, x_max = 0;      // m, the sizes the model keeps
+  double joint_aperture = 0;        // m, the open joints between fragments
+  std::uint64_t seed = 1;           // of the partition of the broken zone
+  dem::Material rock;               // elastic constants
+  dem::Interaction rock_contact;    // block-block and block-rock
   double rock_density = 0, rounding_fraction = 0;
   double fine_cell = 0, cell = 0;  // m: around the bench and the bubbles, elsewhere
   fluid::FluidParams fluid;        // [fluid]'s keys; the bench's parts come with fluid_params()
