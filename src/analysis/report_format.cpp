@@ -134,7 +134,9 @@ std::string group_of(const std::string& k) {
                         "status", "status_reason", "warnings", "comparison"})
     if (k == h) return "";
   if (ends(k, "_reason")) return "";
-  if (starts(k, "charge_") || starts(k, "plaster_") || k == "eta") return "charge";
+  if (starts(k, "charge_") || starts(k, "plaster_") || starts(k, "hole") || k == "eta" ||
+      k == "explosive" || k == "powder_factor_kg_m3")
+    return "charge";
   if (starts(k, "bubble_") || starts(k, "rayleigh_willis") || starts(k, "t_rmax") ||
       starts(k, "p_inf") || starts(k, "gas_energy") || starts(k, "cavitation_"))
     return "bubble";
@@ -202,6 +204,35 @@ std::string html_escape(const std::string& s) {
   return r;
 }
 
+namespace {
+// An array of objects with the same keys (one record a hole, say): one row each, a column a key.
+bool is_records(const nlohmann::json& v) {
+  if (!v.is_array() || v.empty() || !v[0].is_object()) return false;
+  for (auto& x : v) {
+    if (!x.is_object() || x.size() != v[0].size()) return false;
+    for (auto it = x.begin(); it != x.end(); ++it)
+      if (!v[0].contains(it.key()) || !it->is_primitive()) return false;
+  }
+  return true;
+}
+
+std::string records_table(const nlohmann::json& v) {
+  std::string h = "<table class=\"sub\"><tr><th></th>";
+  for (auto it = v[0].begin(); it != v[0].end(); ++it) {
+    const std::string u = unit_of(it.key());
+    h += "<th>" + html_escape(it.key()) + (u.empty() ? "" : " (" + html_escape(u) + ")") + "</th>";
+  }
+  h += "</tr>";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    h += fmt::format("<tr><th>{}</th>", i);
+    for (auto it = v[0].begin(); it != v[0].end(); ++it)
+      h += "<td>" + format_value(v[i][it.key()]) + "</td>";
+    h += "</tr>";
+  }
+  return h + "</table>";
+}
+}  // namespace
+
 std::string format_value(const nlohmann::json& v) {
   if (v.is_null()) return "–";
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
@@ -216,6 +247,7 @@ std::string format_value(const nlohmann::json& v) {
     for (auto& x : v) h += (h.empty() ? "" : ", ") + format_value(x);
     return h;
   }
+  if (is_records(v)) return records_table(v);
   h = "<table class=\"sub\">";
   std::size_t i = 0;
   for (auto it = v.begin(); it != v.end(); ++it, ++i)

@@ -33,6 +33,23 @@ TEST(ReportFormat, ValuesIntegersNestedObjectsAndLists) {
             "<span class=\"num\">1.235</span>, <span class=\"count\">2</span>");
 }
 
+// A list of records with the same keys (the field bench's holes): one row each, a column a key
+// with its unit.
+TEST(ReportFormat, RecordsAsOneRowEach) {
+  const auto holes = nlohmann::json::parse(
+      R"([{"t_fire_ms": 0, "energy_J": 921438.6}, {"t_fire_ms": 25, "energy_J": 921438.6}])");
+  EXPECT_EQ(format_value(holes),
+            "<table class=\"sub\"><tr><th></th><th>energy_J (J)</th><th>t_fire_ms (ms)</th></tr>"
+            "<tr><th>0</th><td><span class=\"num\">9.214 × 10<sup>5</sup></span></td><td><span "
+            "class=\"count\">0</span></td></tr>"
+            "<tr><th>1</th><td><span class=\"num\">9.214 × 10<sup>5</sup></span></td><td><span "
+            "class=\"count\">25</span></td></tr></table>");
+  // Records that differ in their keys stay one table each.
+  const auto mixed = nlohmann::json::parse(R"([{"a": 1}, {"b": 2}])");
+  EXPECT_EQ(format_value(mixed).find("<tr><th></th>"), std::string::npos);
+  EXPECT_NE(format_value(mixed).find("<tr><th>0</th><td><table"), std::string::npos);
+}
+
 TEST(ReportFormat, UnitsFromTheKeysSuffix) {
   EXPECT_EQ(unit_of("max_throw_mm"), "mm");
   EXPECT_EQ(unit_of("t_front_100mm_ms"), "ms");
@@ -60,7 +77,8 @@ TEST(ReportFormat, KeysFallInTheirGroups) {
     EXPECT_EQ(group_of(k), "velocities") << k;
   for (const char* k : {"bubble_first_period_ms", "bubble_max_volume_m3"})
     EXPECT_EQ(group_of(k), "bubble") << k;
-  for (const char* k : {"charge_energy_J", "charge_mass_g", "eta"})
+  for (const char* k : {"charge_energy_J", "charge_mass_g", "eta", "hole_charges", "holes_fired",
+                        "explosive", "powder_factor_kg_m3"})
     EXPECT_EQ(group_of(k), "charge") << k;
   for (const char* k : {"wall_s", "dem_steps", "fluid_steps", "cells", "dem_s_per_fluid_step",
                         "dem_wakes_by_load", "vtk_frames"})
