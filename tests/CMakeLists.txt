@@ -115,7 +115,7 @@ foreach(group folders signal blowup fluid mpi check)
                    ${CMAKE_CURRENT_BINARY_DIR}/survive_${group} ${group})
 endforeach()
 # The fluid kind distributed (issue 17): 2 and 3 ranks (3 divides no axis of the grid) against
-# one, to 1e-9; the .pvtr frames opened in ParaView.
+# one, bit for bit; the .pvtr frames opened in ParaView.
 foreach(n 2 3)
   add_test(NAME mpi.fluid_tank_np${n}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
@@ -127,31 +127,26 @@ foreach(n 2 3)
   set_tests_properties(mpi.fluid_tank_np${n} PROPERTIES LABELS mpi COST 40)
 endforeach()
 # The coupled kind: the fluid distributed, the DEM whole on each rank, the coupler on each rank's
-# part; a gas charge in a stack of 216 blocks, its first 0.8 ms. The summary agrees to 1e-9; the
-# series to 3e-10 of their scale but for one step at 0.22 ms (5e-9 of the force scale: a threshold
-# of the schemes crossed one way on one rank count, the other on another), hence 1e-8 for them.
-# Beyond 1 ms the stack's collisions amplify the ranks' round-off tenfold every 0.1 ms.
+# part; a gas charge in a stack of 216 blocks, its first 0.8 ms, bit for bit. (Before the sums
+# were exact the ranks' round-off grew tenfold every 0.1 ms in the stack's collisions.)
 foreach(n 2 3)
   add_test(NAME mpi.coupled_stack_np${n}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/coupled_ranks_np${n} ${n} vtk/fluid.pvd
                    ${PROJECT_SOURCE_DIR}/cases/coupling_charge_stack.toml --set run.end_time=0.0008
                    --set run.output_interval=0.0002)
-  set_tests_properties(mpi.coupled_stack_np${n} PROPERTIES LABELS mpi COST 30
-                       ENVIRONMENT SERIES_REL=1e-8)
+  set_tests_properties(mpi.coupled_stack_np${n} PROPERTIES LABELS mpi COST 30)
 endforeach()
 # 3 ranks in the Release run only (56 s sanitized and oversubscribed; 2 ranks run sanitized): the
 # uneven splits' box arithmetic runs sanitized in parallel.decomposition_np3.
 set_tests_properties(mpi.coupled_stack_np3 PROPERTIES LABELS "mpi;slow")
-# The small blast (settle, charge, shot) the same way, its first millisecond: summary to 1e-9,
-# series to 1e-8 (the coupling forces' last sample differs by 4.5e-9 of its value).
+# The small blast (settle, charge, shot) the same way, its first millisecond, bit for bit.
 foreach(n 2 3)
   add_test(NAME mpi.blast_small_np${n}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/blast_ranks_np${n} ${n} vtk/fluid.pvd
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/blast_small.toml --set run.end_time=0.001)
-  set_tests_properties(mpi.blast_small_np${n} PROPERTIES LABELS "mpi;blast" COST 30
-                       ENVIRONMENT SERIES_REL=1e-8)
+  set_tests_properties(mpi.blast_small_np${n} PROPERTIES LABELS "mpi;blast" COST 30)
 endforeach()
 # Both in the Release run only: the coupled stack on 3 ranks runs the same code sanitized.
 set_tests_properties(mpi.blast_small_np2 mpi.blast_small_np3 PROPERTIES LABELS "mpi;blast;slow")
@@ -171,12 +166,8 @@ set_tests_properties(mpi.dem_throw_np3 PROPERTIES LABELS "mpi;slow" COST 30)
 set_tests_properties(mpi.fluid_tank_np2 mpi.fluid_tank_np3 PROPERTIES LABELS "mpi;slow")
 # The field bench (kind = "field", issue 17): the small bench's outputs and its second hole
 # firing at 5 ms; on 2 and 3 ranks (the fragments split with the fluid's boxes, the holes' gas in
-# another rank's cells) against one: summary to 1e-9, series to 1e-8 (the blocks' kinetic energy
-# 1.4e-9 off on 3 ranks 0.4 ms after the firing, all else 1e-11), the fluid frames one dataset,
-# to 0.5 ms after the second hole. The pressure solve to 1e-12: at the default 1e-8 the step
-# after a firing ends one iteration apart on 1 and 2 ranks (a 1.4e-8 offset of the bubble's
-# pressure from then on); later the blocks' collisions amplify the ranks' round-off (4e-8 at
-# 12 ms, the coupled kinds' usual growth).
+# another rank's cells) against one, bit for bit, the fluid frames one dataset, to 0.5 ms after
+# the second hole.
 add_test(NAME field.small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/field_small.sh ${UWB}
                                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/field_small)
 foreach(n 2 3)
@@ -184,13 +175,12 @@ foreach(n 2 3)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/field_ranks_np${n} ${n} vtk/fluid.pvd
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/field_small.toml --set run.end_time=0.0055
-                   --set fluid.pressure_tolerance=1e-12 --set run.vtk_interval=0.002)
-  set_tests_properties(mpi.field_small_np${n} PROPERTIES LABELS mpi COST 20
-                       ENVIRONMENT SERIES_REL=1e-8)
+                   --set run.vtk_interval=0.002)
+  set_tests_properties(mpi.field_small_np${n} PROPERTIES LABELS mpi COST 20)
 endforeach()
 set_tests_properties(mpi.field_small_np3 PROPERTIES LABELS "mpi;slow")
 # Black powder on the field bench: a burn for each hole, from when it fires; on 2 ranks its
-# burn's sums (each hole's pressure, its gas's volume) are rank-order sums, as the bubble's.
+# burn's sums (each hole's pressure, its gas's volume) are exact, as the bubble's: bit for bit.
 add_test(NAME field.black_powder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/field_black_powder.sh
                                          ${UWB} ${PROJECT_SOURCE_DIR}
                                          ${CMAKE_CURRENT_BINARY_DIR}/field_black_powder)
@@ -198,10 +188,8 @@ add_test(NAME mpi.field_black_powder_np2
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_ranks.sh ${UWB} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/field_bp_ranks_np2 2 vtk/fluid.pvd
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/field_small.toml --set run.end_time=0.0055
-                 --set holes.explosive=black_powder --set fluid.pressure_tolerance=1e-12
-                 --set run.vtk_interval=0.002)
-set_tests_properties(mpi.field_black_powder_np2 PROPERTIES LABELS mpi COST 20
-                     ENVIRONMENT SERIES_REL=1e-8)
+                 --set holes.explosive=black_powder --set run.vtk_interval=0.002)
+set_tests_properties(mpi.field_black_powder_np2 PROPERTIES LABELS mpi COST 20)
 # Exact restart (issue 18): stopped at several step boundaries (the settle, the shot's start,
 # its middle, after the late switch), resumed, compared with the run that never stopped.
 function(add_restart_test name script)

@@ -1,7 +1,7 @@
 #!/bin/bash
 # The dem kind on N MPI ranks against one (issue 17): the flat-faced blocks split over the ranks
 # give the bits of one rank, so every block VTK frame is byte-identical, the summary and the
-# energy series agree to 1e-12 (the energies are sums over the ranks, added in rank order), and
+# energy series too (the energies are exact sums over the ranks), and
 # blocks really changed rank (MIN_MIGRATIONS).
 # Usage: dem_ranks.sh UWBLAST SOURCE_DIR OUT_DIR N MIN_MIGRATIONS CASE [run options...]
 set -euo pipefail
@@ -12,7 +12,7 @@ rm -rf "$out" && mkdir -p "$out"
 "$uwb" -q run "$case" --out "$out/one" --threads 1 "$@" > /dev/null
 mpirun --allow-run-as-root -np "$n" "$uwb" -q run "$case" --out "$out/np$n" --threads 1 "$@" \
   > /dev/null
-python3 "$src/scripts/compare-runs.py" "$out/one" "$out/np$n" --rel 1e-12
+python3 "$src/scripts/compare-runs.py" "$out/one" "$out/np$n" --rel 0 --series-rel 0
 frames=0
 for f in "$out/one/particles/"*.vtu; do
   cmp -s "$f" "$out/np$n/particles/$(basename "$f")" || { echo "differs: $(basename "$f")"; exit 1; }

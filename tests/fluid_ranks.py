@@ -1,7 +1,7 @@
 # Opens two runs' fluid VTK frames with ParaView's readers (pvpython): one run on one rank (.vtr
 # frames), one distributed (.pvtr frames of one piece per rank), frame by frame from their .pvd indexes. Each
 # distributed frame must read as one grid of the whole cell count, and every cell field must equal
-# the one-rank run's (float32 output: to 1e-6 of the field's largest magnitude).
+# the one-rank run's, value for value.
 # Usage: pvpython fluid_ranks.py ONE_RANK.pvd DISTRIBUTED.pvd CELLS
 import os
 import sys
@@ -49,7 +49,7 @@ for (t, fa), (_, fb) in zip(one, dist):
     for name in a:
         err = float(np.abs(a[name] - b[name]).max()) / max(float(np.abs(a[name]).max()), 1e-30)
         worst = max(worst, err)
-        if err > 1e-6:
+        if err > 0:
             sys.exit(f"t = {t}: {name} differs by {err:.3g} of its largest magnitude")
 print(f"{len(one)} frames of {cells} cells: the distributed series equals the one-rank run "
       f"(largest difference {worst:.3g} of a field's largest magnitude)")

@@ -1,10 +1,10 @@
 #!/bin/bash
 # A distributed kind (fluid, coupled) on N MPI ranks against one (issue 17): the same case run
-# on 1 rank and with `mpirun -np N`; every summary number and every series value agree to 1e-9
-# (scripts/compare-runs.py --rel), the distributed fluid frames are one .pvtr of N pieces a
-# frame, and ParaView reads them as the one-rank grid (tests/fluid_ranks.py; skipped without
-# pvpython). PVD: the fluid series' index in the run folder. SERIES_REL: the series' tolerance
-# where it is not 1e-9.
+# on 1 rank and with `mpirun -np N`; every summary number and every series value are the same
+# bits (scripts/compare-runs.py --rel 0: every sum is exact, so the rank count changes nothing),
+# the distributed fluid frames are one .pvtr of N pieces a frame, and ParaView reads them as the
+# one-rank grid, every cell value equal (tests/fluid_ranks.py; skipped without pvpython). PVD:
+# the fluid series' index in the run folder.
 # Usage: fluid_ranks.sh UWBLAST SOURCE_DIR OUT_DIR N PVD CASE [run options...]
 set -euo pipefail
 uwb=$1 src=$2 out=$3 n=$4 pvd=$5 case=$6
@@ -16,7 +16,7 @@ mpirun --allow-run-as-root -np "$n" "$uwb" -q run "$case" --out "$out/np$n" --th
   > /dev/null
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(j['mpi_ranks'] != int(sys.argv[2]))" \
   "$out/np$n/summary.json" "$n" || { echo "summary: mpi_ranks is not $n"; exit 1; }
-python3 "$src/scripts/compare-runs.py" "$out/one" "$out/np$n" --rel 1e-9 --series-rel "${SERIES_REL:-1e-9}"
+python3 "$src/scripts/compare-runs.py" "$out/one" "$out/np$n" --rel 0 --series-rel 0
 frames=$(ls "$out/np$n/vtk/"fluid_*.pvtr | wc -l)
 pieces=$(ls "$out/np$n/vtk/"fluid_*_*.vtr | wc -l)
 [ "$frames" -ge 2 ] && [ "$pieces" -eq $((frames * n)) ] ||

@@ -122,19 +122,9 @@ void CoupledDriver::gather_forces() {
                   &forces_.torque, &forces_.slip})
     gather(comm, coupler_, *v);
   for (auto* v : {&forces_.beta, &forces_.eps, &forces_.re}) gather(comm, coupler_, *v);
-  // The totals: each rank's over its own blocks and cells, added in rank order.
-  const coupling::ExchangeTotals& t = coupler_.totals();
-  std::vector<double> s;
-  for (const Vec3* v : {&t.on_blocks, &t.on_fluid, &t.exchanged, &t.drag, &t.pressure, &t.lift,
-                        &t.added_mass, &t.torque})
-    s.insert(s.end(), {v->x, v->y, v->z});
-  s.push_back(t.magnitude), s.push_back(t.unheld_torque);
-  comm.sum_in_rank_order(s);
-  std::size_t i = 0;
-  for (Vec3* v : {&totals_.on_blocks, &totals_.on_fluid, &totals_.exchanged, &totals_.drag,
-                  &totals_.pressure, &totals_.lift, &totals_.added_mass, &totals_.torque})
-    *v = {s[i], s[i + 1], s[i + 2]}, i += 3;
-  totals_.magnitude = s[i], totals_.unheld_torque = s[i + 1];
+  // The totals: each rank's exact sums over its own blocks and cells, reduced.
+  if (!coupler_.total_sums().empty())
+    totals_ = coupling::exchange_totals(comm.sum(coupler_.total_sums()));
 }
 
 }  // namespace uwb::cfddem

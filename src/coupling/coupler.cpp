@@ -145,10 +145,10 @@ Vec3 kernel_velocity(const Stencils& s, std::size_t p, const FluidView& f) {
   return {gather(s, p, f.ux), gather(s, p, f.uy), gather(s, p, f.uz)};
 }
 
-Vec3 fluid_force_total(const Coupler& c, const FluidView& f) {
-  // Sum over cells of (S - K u) V in a fixed order.
+// Sum over the owned cells of (S - K u) V, exact.
+std::array<ExactSum, 3> fluid_force_total(const Coupler& c, const FluidView& f) {
   const uwb::Grid& g = c.grid();
-  Vec3 sum;
+  std::array<ExactSum, 3> sum;
   for (int k = 0; k < g.nz(); ++k)
     for (int j = 0; j < g.ny(); ++j)
       for (int i = 0; i < g.nx(); ++i) {
@@ -156,11 +156,22 @@ Vec3 fluid_force_total(const Coupler& c, const FluidView& f) {
         if (!c.owns_cell(i, j, k)) continue;
         if (c.drag_k()[n] == 0 && c.sx()[n] == 0 && c.sy()[n] == 0 && c.sz()[n] == 0) continue;
         const double v = g.volume(i, j, k);
-        sum += v * (Vec3{c.sx()[n], c.sy()[n], c.sz()[n]} - c.drag_k()[n] * f.velocity(n));
+        const Vec3 r = v * (Vec3{c.sx()[n], c.sy()[n], c.sz()[n]} - c.drag_k()[n] * f.velocity(n));
+        for (int d = 0; d < 3; ++d) sum[d].add(r[d]);
       }
   return sum;
 }
 }  // namespace
+
+ExchangeTotals exchange_totals(const std::vector<double>& v) {
+  ExchangeTotals t;
+  std::size_t i = 0;
+  for (Vec3* x : {&t.on_blocks, &t.on_fluid, &t.exchanged, &t.drag, &t.pressure, &t.lift,
+                  &t.added_mass, &t.torque})
+    *x = {v.at(i), v.at(i + 1), v.at(i + 2)}, i += 3;
+  t.magnitude = v.at(i), t.unheld_torque = v.at(i + 1);
+  return t;
+}
 
 void Coupler::reset_forces(const ParticleView& p, bool accel) {
   const std::size_t n = p.size();
@@ -239,7 +250,7 @@ void Coupler::spread_reactions(const FluidView& f) {
     spread(b, beta * v_block_[b] - explicit_part);
     // The viscous torque's reaction: a couple (no net force) of moment -T on the stencil.
     if (norm2(F.torque[b]) > 0 && !spread_couple(b, -1.0 * F.torque[b]) && owns(b))
-      unheld_torque_ += norm(F.torque[b]);
+      unheld_torque_.add(norm(F.torque[b]));
     for (std::size_t e = stencils_.offset[b]; e < stencils_.offset[b + 1]; ++e) {
       const std::size_t c = stencils_.cell[e];
       const double w = stencils_.weight[e] * inv_volume_[c];
@@ -270,7 +281,7 @@ void Coupler::exchange(const ParticleView& p, const FluidView& f, double dt) {
       solid_share_[c] = solid_volume_[c] * inv_volume_[c];
     });
   }
-  unheld_torque_ = 0;
+  unheld_torque_ = ExactSum();
   dt_ = accel ? dt : 0.0;
   // Each block writes only its own entries: any thread count gives the same forces.
   std::vector<std::uint8_t> ok(n, 1);
@@ -310,21 +321,34 @@ void Coupler::finish(const FluidView& f_new, double dt_taken) {
       F.added_mass[b] = am_explicit_[b] - am_alpha_[b] * F.drag[b] +
                         scale * am_inertia_[b] * (u_new - u_kernel_[b]);
   }
-  ExchangeTotals t;  // sums in block order (with a part: this rank's blocks and cells)
+  // Exact sums over this rank's blocks and cells (total_sums(): the ranks reduce them).
+  enum { kOnBlocks, kOnFluid, kExchanged, kDrag, kPressure, kLift, kAddedMass, kTorque };
+  std::vector<ExactSum> s(3 * 8 + 2);
+  auto add = [&](int part, const Vec3& v) {
+    for (int d = 0; d < 3; ++d) s[3 * part + d].add(v[d]);
+  };
   for (std::size_t b = 0; b < F.beta.size(); ++b) {
     if (!owns(b)) continue;
-    t.drag += F.drag[b], t.pressure += F.pressure[b], t.lift += F.lift[b];
-    t.added_mass += F.added_mass[b];
-    t.magnitude += norm(F.total(b));
+    add(kDrag, F.drag[b]), add(kPressure, F.pressure[b]), add(kLift, F.lift[b]);
+    add(kAddedMass, F.added_mass[b]), add(kTorque, F.torque[b]);
+    s[3 * 8].add(norm(F.total(b)));
   }
-  t.on_blocks = t.drag + t.pressure + t.lift + t.added_mass;
-  t.exchanged =
-      opt_.two_way ? (opt_.pressure_reaction ? t.on_blocks : t.on_blocks - t.pressure) : Vec3{};
-  t.on_fluid = opt_.two_way ? fluid_force_total(*this, f_new) : Vec3{};
-  for (std::size_t b = 0; b < F.torque.size(); ++b)
-    if (owns(b)) t.torque += F.torque[b];
-  t.unheld_torque = unheld_torque_;
-  totals_ = t;
+  for (int d = 0; d < 3; ++d) {
+    for (int part : {kDrag, kPressure, kLift, kAddedMass})
+      s[3 * kOnBlocks + d].add(s[3 * part + d]);
+    if (!opt_.two_way) continue;
+    for (int part : {kDrag, kLift, kAddedMass}) s[3 * kExchanged + d].add(s[3 * part + d]);
+    if (opt_.pressure_reaction) s[3 * kExchanged + d].add(s[3 * kPressure + d]);
+  }
+  if (opt_.two_way) {
+    const auto on_fluid = fluid_force_total(*this, f_new);
+    for (int d = 0; d < 3; ++d) s[3 * kOnFluid + d] = on_fluid[d];
+  }
+  s[3 * 8 + 1] = unheld_torque_;
+  total_sums_ = s;
+  std::vector<double> v;
+  for (const ExactSum& x : s) v.push_back(x.value());
+  totals_ = exchange_totals(v);
 }
 
 }  // namespace uwb::coupling

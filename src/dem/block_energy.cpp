@@ -41,10 +41,10 @@ void each_contact(const BlockContacts& bc, const WallSet& ws, double t, int nm, 
 
 }  // namespace
 
-double System::block_elastic_energy() const {
-  if (blocks_.size() == 0 || blocks_.walls.slot_start.size() != blocks_.size() + 1) return 0;
+ExactSum System::block_elastic_energy() const {
+  ExactSum e;
+  if (blocks_.size() == 0 || blocks_.walls.slot_start.size() != blocks_.size() + 1) return e;
   const int nm = static_cast<int>(materials_.size());
-  double e = 0;
   std::visit(
       [&](const auto& normal, const auto& tangential) {
         auto energy =
@@ -54,8 +54,8 @@ double System::block_elastic_energy() const {
                          std::size_t k, int, double) {
                        for (int i = 0; i < m.count; ++i) {
                          const shape::ContactPoint& pt = m.points[i];
-                         e += energy(materials_.coefs[coef], pt.depth,
-                                     pt.weight * pt.weight * rstar, sp.find(k, pt.feature));
+                         e.add(energy(materials_.coefs[coef], pt.depth,
+                                      pt.weight * pt.weight * rstar, sp.find(k, pt.feature)));
                        }
                      });
       },

@@ -97,10 +97,8 @@ void System::block_sums() {
     bc.wall_power[k] = power;
   }
   if (walls_.max_speed > 0) {
-    double p = 0;  // summed in a fixed order
     for (std::size_t k = 0; k < bc.size(); ++k)
-      if (owns(bc.clump[k])) p += bc.wall_power[k];
-    work_in_ += dt_ * p;
+      if (owns(bc.clump[k])) work_in_.add(dt_ * bc.wall_power[k]);
   }
 }
 

@@ -115,11 +115,11 @@ Vec3 System::bond_opening(std::size_t k) const {
          anchor_of(cl_, templates_, bonds_.a[k], bonds_.arm_a[k]).x;
 }
 
-double System::bond_elastic_energy() const {
-  double e = 0;
+ExactSum System::bond_elastic_energy() const {
+  ExactSum e;
   for (std::size_t k = 0; k < bonds_.size(); ++k) {
     if (bonds_.broken[k]) continue;
-    e += 0.5 * bonds_.law[k].stiffness * norm2(bond_opening(k));
+    e.add(0.5 * bonds_.law[k].stiffness * norm2(bond_opening(k)));
   }
   return e;
 }

@@ -146,7 +146,7 @@ void System::save(checkpoint::Writer& w, const std::string& p) const {
   w.put(p + "dt", dt_);
   w.put(p + "initialized", static_cast<long long>(initialized_));
   w.put(p + "dirty", static_cast<long long>(dirty_));
-  w.put(p + "work_in", work_in_);
+  work_in_.save(w, p + "work_in");
   w.put(p + "energy0", energy0_);
   materials_.save(w, p + "materials/");
   walls_.save(w, p + "walls/");
@@ -179,7 +179,7 @@ void System::load(const checkpoint::Reader& r, const std::string& p) {
   dt_ = r.real(p + "dt");
   initialized_ = prepared;
   dirty_ = r.integer(p + "dirty") != 0;
-  work_in_ = r.real(p + "work_in");
+  work_in_.load(r, p + "work_in");
   energy0_ = r.real(p + "energy0");
 }
 

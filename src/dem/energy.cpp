@@ -31,12 +31,15 @@ Energies System::energies() const {
   const PairList& pl = contacts_.pairs;
   const WallContacts& wc = contacts_.walls;
   if (!wc.built(num_spheres())) return e;  // not prepared yet
+  // Exact sums over this rank's own blocks, reduced over the ranks: the one-rank bits.
+  ExactSum kin, rot, pot, elastic = block_elastic_energy();
+  elastic.add(bond_elastic_energy());
   const int n = static_cast<int>(num_clumps());
   for (int c = 0; c < n; ++c) {
     if (!owns(c)) continue;
-    e.kinetic_translational += 0.5 * cl_.mass[c] * norm2(cl_.vel[c]);
-    e.kinetic_rotational += 0.5 * dot(cl_.ang_mom[c], cl_.omega[c]);
-    e.potential -= cl_.mass[c] * dot(params_.gravity, cl_.pos[c]);
+    kin.add(0.5 * cl_.mass[c] * norm2(cl_.vel[c]));
+    rot.add(0.5 * dot(cl_.ang_mom[c], cl_.omega[c]));
+    pot.add(-cl_.mass[c] * dot(params_.gravity, cl_.pos[c]));
   }
   const int ns = static_cast<int>(num_spheres());
   const int nm = static_cast<int>(materials_.size());
@@ -49,7 +52,7 @@ Energies System::energies() const {
         for (std::size_t p = 0; p < pl.size(); ++p) {
           const double dist = norm(sp_.x[pl.j[p]] - sp_.x[pl.i[p]]);
           if (dist < pl.rsum[p])
-            e.elastic += energy(coefs[pl.coef[p]], pl.rsum[p] - dist, pl.rstar[p], pl.shear[p]);
+            elastic.add(energy(coefs[pl.coef[p]], pl.rsum[p] - dist, pl.rstar[p], pl.shear[p]));
         }
         for (int s = 0; s < ns; ++s)
           for (int k = wc.slot_start[s]; k < wc.slot_start[s + 1]; ++k) {
@@ -59,19 +62,20 @@ Energies System::energies() const {
             Vec3 nn;
             const double gap = detail::slot_gap(sl, w.shift(time_), sp_.x[s], sp_.radius[s], nn);
             if (w.active(time_) && gap < 0)
-              e.elastic += energy(coefs[sp_.material[s] * nm + w.material], -gap, sp_.radius[s],
-                                  wc.shear[static_cast<std::size_t>(slot) * ns + s]);
+              elastic.add(energy(coefs[sp_.material[s] * nm + w.material], -gap, sp_.radius[s],
+                                 wc.shear[static_cast<std::size_t>(slot) * ns + s]));
           }
       },
       laws_->normal, laws_->tangential);
-  e.elastic += block_elastic_energy() + bond_elastic_energy();
-  e.work_in = work_in_;
-  if (ranks_) {  // each rank's share, added in rank order
-    std::vector<double> v{e.kinetic_translational, e.kinetic_rotational, e.potential, e.elastic,
-                          e.work_in};
-    ranks_->comm.sum_in_rank_order(v);
-    e = {v[0], v[1], v[2], v[3], v[4]};
+  const std::vector<ExactSum> parts{kin, rot, pot, elastic, work_in_};
+  std::vector<double> v;
+  if (ranks_) {
+    v = ranks_->comm.sum(parts);
+  } else {
+    for (const ExactSum& x : parts) v.push_back(x.value());
   }
+  e.kinetic_translational = v[0], e.kinetic_rotational = v[1], e.potential = v[2];
+  e.elastic = v[3], e.work_in = v[4];
   e.dissipated = e.work_in - (e.total() - energy0_);
   return e;
 }

@@ -141,9 +141,7 @@ void System::clump_sums() {
     cl_.wall_power[c] = power;
   }
   if (walls_.max_speed > 0) {
-    double p = 0;
-    for (int c = 0; c < n; ++c) p += cl_.wall_power[c];
-    work_in_ += dt_ * p;
+    for (int c = 0; c < n; ++c) work_in_.add(dt_ * cl_.wall_power[c]);
   }
 }
 

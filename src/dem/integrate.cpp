@@ -117,10 +117,8 @@ double System::first_half(double h) {
       m2 = std::max(m2, norm2(sp_.x[s] - sp_.x_build[s]));
     }
   }
-  double power = 0;  // summed in a fixed order (deterministic)
   for (int c = 0; c < n; ++c)
-    if (owns(c)) power += cl_.power[c];  // a ghost's is its owner's
-  work_in_ += h * power;
+    if (owns(c) && cl_.power[c] != 0) work_in_.add(h * cl_.power[c]);  // a ghost's: its owner's
   return m2;
 }
 

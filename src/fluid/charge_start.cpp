@@ -17,15 +17,16 @@ ChargeFill Solver::charge_fill() const {
   if (steps_ > 0) throw Error("fluid: the charge's fill is known at t = 0 only");
   ChargeFill r;
   long long cells = 0;
+  ExactSum region, pores;
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (f_.solid[c] || f_.tag[c] <= 0) return;
     const double g = f_.tag[c] * (1 - f_.alpha[c]);
-    r.region_volume += g * grid_.volume(i, j, k);
-    r.pore_volume += g * f_.eps[c] * grid_.volume(i, j, k);
+    region += g * grid_.volume(i, j, k);
+    pores += g * f_.eps[c] * grid_.volume(i, j, k);
     ++cells;
   });
-  r.region_volume = comm_.sum_in_rank_order(r.region_volume);
-  r.pore_volume = comm_.sum_in_rank_order(r.pore_volume);
+  const std::vector<double> t = comm_.sum({region, pores});
+  r.region_volume = t[0], r.pore_volume = t[1];
   r.cells = std::size_t(comm_.sum(cells));
   r.ambient_pressure = p_charge_ambient_;
   return r;

@@ -49,23 +49,22 @@ ChargeFill Solver::region_fill(std::size_t r) const {
   const GasRegion& reg = par_.gas_regions[r];
   const Box bx = bounds(reg);
   ChargeFill f;
-  double p_weighted = 0;
+  ExactSum region, pores, p_weighted;
   long long cells = 0;
-  for_owned([&](int i, int j, int k, std::size_t c) {  // serial: the sums set a charge's state
+  for_owned([&](int i, int j, int k, std::size_t c) {
     const Vec3 a{grid_.node(0, i), grid_.node(1, j), grid_.node(2, k)};
     const Vec3 b{grid_.node(0, i + 1), grid_.node(1, j + 1), grid_.node(2, k + 1)};
     if (f_.solid[c] || !cell_meets_box(a, b, bx)) return;
     const double g = sampled_share(a, b, [&](const Vec3& x) { return inside(reg, x); });
     if (g <= 0) return;
     const double v = g * grid_.volume(i, j, k);
-    f.region_volume += v, f.pore_volume += v * f_.eps[c], p_weighted += v * f_.eps[c] * f_.p[c];
+    region += v, pores += v * f_.eps[c], p_weighted += v * f_.eps[c] * f_.p[c];
     ++cells;
   });
-  f.region_volume = comm_.sum_in_rank_order(f.region_volume);
-  f.pore_volume = comm_.sum_in_rank_order(f.pore_volume);
-  p_weighted = comm_.sum_in_rank_order(p_weighted);
+  const std::vector<double> t = comm_.sum({region, pores, p_weighted});
+  f.region_volume = t[0], f.pore_volume = t[1];
   f.cells = std::size_t(comm_.sum(cells));
-  f.ambient_pressure = f.pore_volume > 0 ? p_weighted / f.pore_volume : 0.0;
+  f.ambient_pressure = f.pore_volume > 0 ? t[2] / f.pore_volume : 0.0;
   return f;
 }
 

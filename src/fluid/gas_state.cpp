@@ -92,9 +92,9 @@ void Solver::conserve_charge_mass(double mass_target) {
     region_mass_added_[r] += region_mass_step_[r];
 }
 
-// A serial sum in cell order (then rank order): it sets the charge's adiabat (a physics input).
+// An exact sum: it sets the charge's adiabat (a physics input).
 double Solver::charge_gas_mass() const {
-  double m = 0;
+  ExactSum m;
   for_owned([&](int i, int j, int k, std::size_t c) {
     const double tc = f_.tag[c];
     if (f_.solid[c] || tc <= 0) return;
@@ -102,7 +102,7 @@ double Solver::charge_gas_mass() const {
     m += tc * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k) * rho_charge0_ *
          std::pow(p / p_charge0_, 1.0 / par_.charge.gamma);
   });
-  return comm_.sum_in_rank_order(m);
+  return comm_.sum(m);
 }
 
 }  // namespace uwb::fluid

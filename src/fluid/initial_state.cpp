@@ -54,11 +54,11 @@ void Solver::check_params() const {
 void Solver::initialise() {
   mark_solids();
   classify_faces();
-  double v2 = 0;  // serial: the norm scales the pressure tolerance
+  ExactSum v2;  // the norm scales the pressure tolerance
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (!f_.solid[c]) v2 += std::pow(grid_.volume(i, j, k), 2);
   });
-  volume_norm_ = std::sqrt(comm_.sum_in_rank_order(v2));
+  volume_norm_ = std::sqrt(comm_.sum(v2));
   fill_water_and_gas();
   regions_fired_ = std::count_if(par_.gas_regions.begin(), par_.gas_regions.end(),
                                  [](const GasRegion& r) { return r.start_time <= 0; });

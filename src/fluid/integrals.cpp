@@ -1,6 +1,5 @@
 // Integrals of the fields (volumes, the charge bubble's mean pressure) and the first extrema of
-// a series. The sums run on one thread in cell order over the owned cells, then in rank order:
-// they are reported (physics keys), and a threaded sum would reorder them.
+// a series. The sums are exact (ExactSum): the same bits on any rank count.
 #include <algorithm>
 
 #include "uwblast/fluid/solver.hpp"
@@ -8,50 +7,50 @@
 namespace uwb::fluid {
 
 double Solver::water_volume() const {
-  double s = 0;
+  ExactSum s;
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (!f_.solid[c]) s += f_.alpha[c] * f_.eps[c] * grid_.volume(i, j, k);
   });
-  return comm_.sum_in_rank_order(s);
+  return comm_.sum(s);
 }
 
 double Solver::gas_volume() const {
-  double s = 0;
+  ExactSum s;
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (!f_.solid[c]) s += (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
   });
-  return comm_.sum_in_rank_order(s);
+  return comm_.sum(s);
 }
 
 double Solver::charge_gas_volume() const {
-  double s = 0;
+  ExactSum s;
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (!f_.solid[c]) s += f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
   });
-  return comm_.sum_in_rank_order(s);
+  return comm_.sum(s);
 }
 
 double Solver::charge_mean_pressure() const {
-  double s = 0, w = 0;
+  ExactSum s, w;
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (f_.solid[c]) return;
     const double v = f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
     s += v * f_.p[c], w += v;
   });
-  s = comm_.sum_in_rank_order(s), w = comm_.sum_in_rank_order(w);
-  return w > 0 ? s / w : 0.0;
+  const std::vector<double> t = comm_.sum({s, w});
+  return t[1] > 0 ? t[0] / t[1] : 0.0;
 }
 
 void Solver::charge_solid_contact(double& solid_volume, double& mean_speed) const {
-  double w = 0, su = 0;
+  ExactSum w, su;
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (f_.solid[c] || f_.eps[c] >= 1) return;
     const double v = f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * grid_.volume(i, j, k);
     if (v > 0) w += v, su += v * norm(velocity(c));
   });
-  w = comm_.sum_in_rank_order(w), su = comm_.sum_in_rank_order(su);
-  solid_volume = w;
-  mean_speed = w > 0 ? su / w : 0.0;
+  const std::vector<double> t = comm_.sum({w, su});
+  solid_volume = t[0];
+  mean_speed = t[0] > 0 ? t[1] / t[0] : 0.0;
 }
 
 double Solver::alpha_min() const {

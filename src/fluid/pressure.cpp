@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "pressure_pcg.hpp"
 #include "uwblast/core/error.hpp"
 #include "uwblast/parallel/comm.hpp"
 
@@ -47,7 +48,7 @@ struct PressureSolver::Impl {
 // A new PCG with a PFMG hierarchy built from the matrix A holds now.
 void PressureSolver::Impl::setup() {
   if (pcg) HYPRE_StructPFMGDestroy(pfmg), HYPRE_StructPCGDestroy(pcg);
-  HYPRE_StructPCGCreate(comm.raw(), &pcg);
+  pcg = create_exact_pcg();  // the same bits on any rank count
   HYPRE_StructPCGSetMaxIter(pcg, opt.max_iter);
   HYPRE_StructPCGSetTwoNorm(pcg, 1);
   HYPRE_StructPCGSetRelChange(pcg, 0);
@@ -104,9 +105,9 @@ bool PressureSolver::solve(const std::vector<double>& coeffs, const std::vector<
                            std::vector<double>& x, double abs_tol, int& iterations,
                            double& residual, bool keep_preconditioner) {
   auto& m = *impl_;
-  double b2 = 0;
-  for (double v : rhs) b2 += v * v;
-  b2 = m.comm.sum_in_rank_order(b2);
+  ExactSum b2_sum;
+  for (double v : rhs) b2_sum += v * v;
+  const double b2 = m.comm.sum(b2_sum);
   // A zero initial guess that already meets the tolerance needs no iteration (PCG would do one).
   // Every rank must take the same branch: the guess is zero only if it is zero on all.
   bool zero_guess = true;

@@ -92,7 +92,7 @@ bool Solver::hold_vapour_floor(double dt, double tol, int& iterations, double& r
   for_owned([&](int, int, int, std::size_t c) {
     if (liquid_below(c)) held_[c] = 1, ++n_held;
   });
-  if (comm_.sum_in_rank_order(n_held) == 0) return true;
+  if (comm_.sum((long long)n_held) == 0) return true;
   const std::vector<double> coeffs0 = f_.coeffs, rhs0 = f_.work;
   // The row of cell c of the original system applied to q, minus its right-hand side: the
   // volume flux a held cell's cavity takes (0 for a free cell, to the solve's tolerance).
@@ -103,7 +103,7 @@ bool Solver::hold_vapour_floor(double dt, double tol, int& iterations, double& r
   // at the first pass): while it changes by more than a tenth, a pass solves to a tolerance
   // kLooseTol times looser; the last pass, whose set no longer changes, is solved tight. A small
   // set (most steps: 1-5 cells, settled by one pass) starts tight.
-  bool loose = comm_.sum_in_rank_order(n_held) >= kLooseSet;
+  bool loose = comm_.sum((long long)n_held) >= kLooseSet;
   for (int pass = 0; pass < kMaxPasses; ++pass) {
     n_held = hold_rows(coeffs0, rhs0);
     int it = 0;
@@ -121,13 +121,13 @@ bool Solver::hold_vapour_floor(double dt, double tol, int& iterations, double& r
       else if (held_[c] == 0 && liquid_below(c))
         held_[c] = 1, ++changes;
     });
-    changes = comm_.sum_in_rank_order(changes);
+    changes = double(comm_.sum((long long)changes));
     if (changes == 0 && tight) break;
-    const double held_all = comm_.sum_in_rank_order(n_held);
+    const double held_all = double(comm_.sum((long long)n_held));
     loose = loose && held_all >= kLooseSet && changes > 0.1 * held_all;  // once tight, tight
   }
   f_.coeffs = coeffs0;
-  info_.cavitating_cells = static_cast<int>(comm_.sum_in_rank_order(n_held));
+  info_.cavitating_cells = static_cast<int>(comm_.sum((long long)n_held));
   cavitation_max_cells_ = std::max(cavitation_max_cells_, double(info_.cavitating_cells));
   return true;
 }
@@ -174,14 +174,14 @@ Solver::HeatDensity Solver::heat_power_density(double dt) const {
     h.region_gas = region_heat_density(dt);
     return h;
   }
-  double gas = 0, contact = 0;
+  ExactSum gas_sum, contact_sum;
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (f_.solid[c]) return;
-    // The burn's sum as it always was (a run without a contact heat keeps its bits).
-    gas += f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
-    contact += f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * grid_.volume(i, j, k);
+    gas_sum += f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
+    contact_sum += f_.tag[c] * (1 - f_.alpha[c]) * (1 - f_.eps[c]) * grid_.volume(i, j, k);
   });
-  gas = comm_.sum_in_rank_order(gas), contact = comm_.sum_in_rank_order(contact);
+  const std::vector<double> t = comm_.sum({gas_sum, contact_sum});
+  const double gas = t[0], contact = t[1];
   if (gas > 0) h.gas = heat_step_ / (gas * dt);
   if (contact > 0) h.contact = contact_heat_step_ / (contact * dt);
   return h;

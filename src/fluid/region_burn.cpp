@@ -24,17 +24,17 @@ std::size_t Solver::charge_region_of(int i, int j, int k) const {
   return best;
 }
 
-// Serial sums in cell order, then rank order (the burn's pressure is a physics input).
+// Exact sums (the burn's pressure is a physics input).
 std::vector<RegionBurnInput> Solver::region_burn_inputs() const {
   const std::size_t n = std::size_t(regions_fired_);
-  std::vector<double> sums(2 * n, 0.0);  // sum v p, sum v for each region
+  std::vector<ExactSum> partial(2 * n);  // sum v p, sum v for each region
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (f_.solid[c] || f_.tag[c] <= 0) return;
     const double v = f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
     const std::size_t r = charge_region_of(i, j, k);
-    sums[2 * r] += v * f_.p[c], sums[2 * r + 1] += v;
+    partial[2 * r] += v * f_.p[c], partial[2 * r + 1] += v;
   });
-  comm_.sum_in_rank_order(sums);
+  const std::vector<double> sums = comm_.sum(partial);
   std::vector<RegionBurnInput> in(n);
   for (std::size_t r = 0; r < n; ++r) {
     in[r].pressure = sums[2 * r + 1] > 0 ? sums[2 * r] / sums[2 * r + 1] : 0.0;
@@ -68,13 +68,13 @@ void Solver::take_region_burn(const BurnStep& b) {
 // lost, as the whole burn's is without charge gas).
 std::vector<double> Solver::region_heat_density(double dt) const {
   const std::size_t n = std::size_t(regions_fired_);
-  std::vector<double> gas(n, 0.0);
+  std::vector<ExactSum> partial(n);
   for_owned([&](int i, int j, int k, std::size_t c) {
     if (f_.solid[c] || f_.tag[c] <= 0) return;
-    gas[charge_region_of(i, j, k)] +=
+    partial[charge_region_of(i, j, k)] +=
         f_.tag[c] * (1 - f_.alpha[c]) * f_.eps[c] * grid_.volume(i, j, k);
   });
-  comm_.sum_in_rank_order(gas);
+  std::vector<double> gas = comm_.sum(partial);
   for (std::size_t r = 0; r < n; ++r)
     gas[r] = gas[r] > 0 ? region_heat_step_[r] / (gas[r] * dt) : 0.0;
   return gas;

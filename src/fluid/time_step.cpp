@@ -31,7 +31,7 @@ double Solver::choose_dt(double dt_cap) const {
   if (nu_max_ > 0) dt = std::min(dt, 0.25 / (nu_max_ * m_.inv_h2_sum));
   // A charge starts far from equilibrium: take a small first step and let the limits engage.
   if (dt_prev_ == 0 && !par_.gas_regions.empty()) dt = std::min(dt, 0.1 * par_.dt_max);
-  if (dt_prev_ == 0) dt = std::min(dt, first_step_limit(par_));  // even with a long dt_max
+  if (dt_prev_ == 0) dt = std::min(dt, first_step_limit(par_));   // even with a long dt_max
   if (fire_step_limit_ > 0) dt = std::min(dt, fire_step_limit_);  // a delayed region just fired
   // Land on the next delayed region's start (it fires at a step's start).
   if (const double rest = next_region_time() - time_; rest > 0) dt = std::min(dt, rest);
@@ -55,10 +55,11 @@ void Solver::check_dt(double dt) const {
 // the largest speed, and a stop on non-finite fields.
 void Solver::finish_step_checks() {
   const auto &p = f_.p, &p_old = f_.p_old, &alpha = f_.alpha;
-  const double sum = comm_.sum_in_rank_order(parallel_sum(nx_, ny_, nz_, [&](int i, int j, int k) {
-    const std::size_t c = grid_.index(i, j, k);
-    return p[c] + alpha[c];  // NaN detector
-  }));
+  // A field that is not finite somewhere (on any rank) stops the run.
+  const bool finite = !comm_.any(parallel_max(nx_, ny_, nz_, 0.0, [&](int i, int j, int k) {
+                                   const std::size_t c = grid_.index(i, j, k);
+                                   return std::isfinite(p[c] + alpha[c]) ? 0.0 : 1.0;
+                                 }) > 0);
   last_gas_change_ = parallel_max(nx_, ny_, nz_, 0.0, [&](int i, int j, int k) {
     const std::size_t c = grid_.index(i, j, k);
     return alpha[c] < 0.5 && !f_.solid[c]
@@ -73,7 +74,7 @@ void Solver::finish_step_checks() {
   last_gas_change_ = comm_.max(last_gas_change_);
   vmax = comm_.max(vmax);
   info_.max_speed = vmax;
-  if (std::isfinite(vmax) && std::isfinite(sum)) return;
+  if (std::isfinite(vmax) && finite) return;
   std::size_t bad = 0;
   while (bad < p.size() && std::isfinite(p[bad]) && std::isfinite(alpha[bad])) ++bad;
   const std::size_t c = std::min(bad, p.size() - 1);

@@ -72,12 +72,12 @@ void Solver::advect_vof(double dt) {
     f_.alpha[c] = ac;
   });
   exchange_cells(f_.alpha);  // the last sweep's ghosts, as their owners have them
-  // The clipped volume (a reported diagnostic) is summed on one thread in cell order.
-  double clipped = 0;
+  // The clipped volume (a reported diagnostic).
+  ExactSum clipped;
   for_owned([&](int i, int j, int k, std::size_t c) {
-    if (!f_.solid[c]) clipped = std::fma(f_.clip[c], grid_.volume(i, j, k), clipped);
+    if (!f_.solid[c] && f_.clip[c] != 0) clipped += f_.clip[c] * grid_.volume(i, j, k);
   });
-  info_.alpha_clipped = comm_.sum_in_rank_order(clipped);
+  info_.alpha_clipped = comm_.sum(clipped);
   advect_charge_tag(dt);
   exchange_cells(f_.tag);
 }

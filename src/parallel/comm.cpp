@@ -51,23 +51,34 @@ std::vector<double> Comm::gather_all(double v) const {
   return all;
 }
 
-double Comm::sum_in_rank_order(double partial) const {
-  if (size_ == 1) return partial;
-  double s = 0;
-  for (double v : gather_all(partial)) s += v;
-  return s;
+double Comm::sum(const ExactSum& partial) const {
+  return sum(std::vector<ExactSum>{partial})[0];
 }
 
-void Comm::sum_in_rank_order(std::vector<double>& partial) const {
-  if (size_ == 1) return;
-  const std::size_t n = partial.size();
-  std::vector<double> all(n * size_);
-  MPI_Allgather(partial.data(), int(n), MPI_DOUBLE, all.data(), int(n), MPI_DOUBLE, comm_);
-  for (std::size_t i = 0; i < n; ++i) {
-    double s = 0;
-    for (int r = 0; r < size_; ++r) s += all[r * n + i];
-    partial[i] = s;
+// Normalised chunks and the counts of non-finite terms, summed as integers: exact in any order.
+std::vector<double> Comm::sum(const std::vector<ExactSum>& partial) const {
+  std::vector<double> out(partial.size());
+  if (size_ == 1) {
+    for (std::size_t i = 0; i < partial.size(); ++i) out[i] = partial[i].value();
+    return out;
   }
+  constexpr int W = ExactSum::kChunks + 3;
+  std::vector<std::int64_t> buf(partial.size() * W);
+  for (std::size_t i = 0; i < partial.size(); ++i) {
+    ExactSum s = partial[i];
+    s.normalise();
+    std::copy(s.chunks().begin(), s.chunks().end(), buf.begin() + i * W);
+    for (int b = 0; b < 3; ++b) buf[i * W + ExactSum::kChunks + b] = (s.special() >> b) & 1;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, buf.data(), int(buf.size()), MPI_INT64_T, MPI_SUM, comm_);
+  for (std::size_t i = 0; i < partial.size(); ++i) {
+    ExactSum s;
+    std::copy(buf.begin() + i * W, buf.begin() + i * W + ExactSum::kChunks, s.chunks().begin());
+    for (int b = 0; b < 3; ++b)
+      if (buf[i * W + ExactSum::kChunks + b] > 0) s.special() |= std::int64_t(1) << b;
+    out[i] = s.value();
+  }
+  return out;
 }
 
 void Comm::sum_owned(std::vector<double>& values) const {

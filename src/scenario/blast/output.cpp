@@ -190,7 +190,7 @@ void BlastRecorder::sample(const cfddem::CoupledDriver& drv, const dem::System& 
   for (std::size_t i = 0; i < vel.size(); ++i) ke_b += 0.5 * dem.mass()[i] * norm2(vel[i]);
   const auto& g = fl.grid();
   const auto u = fl.velocity();
-  double ke_f = 0;
+  ExactSum ke_f;
   for (int k = 0; k < g.nz(); ++k)
     for (int j = 0; j < g.ny(); ++j)
       for (int i = 0; i < g.nx(); ++i) {
@@ -198,8 +198,7 @@ void BlastRecorder::sample(const cfddem::CoupledDriver& drv, const dem::System& 
         if (!fl.solid()[c] && fl.owns(c))
           ke_f += 0.5 * fl.density()[c] * norm2(u[c]) * fl.eps()[c] * g.volume(i, j, k);
       }
-  ke_f = fl.comm().sum_in_rank_order(ke_f);
-  energy_.add({t, ke_b, ke_f, pg * vg / (fl.params().charge.gamma - 1)});
+  energy_.add({t, ke_b, fl.comm().sum(ke_f), pg * vg / (fl.params().charge.gamma - 1)});
   const auto& tot = drv.totals();
   forces_.add({t, tot.on_blocks.x, tot.on_blocks.y, tot.on_blocks.z, tot.on_fluid.x, tot.on_fluid.y,
                tot.on_fluid.z});

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "uwblast/core/checkpoint.hpp"
+#include "uwblast/core/exact_sum.hpp"
 #include "uwblast/coupling/forces.hpp"
 #include "uwblast/coupling/kernel.hpp"
 #include "uwblast/coupling/views.hpp"
@@ -63,6 +64,8 @@ struct ExchangeTotals {
   Vec3 torque;                            // sum of the fluid torques on the blocks, N m
   double unheld_torque = 0;  // sum of |torque| of blocks whose stencil cannot hold the couple
 };
+/// The totals from the values of Coupler::total_sums(), in their order.
+ExchangeTotals exchange_totals(const std::vector<double>& v);
 
 /// A rank's part of a distributed fluid grid, when the coupler's grid is that part (the rank's
 /// cells and its ghost layers): which cells it owns (in the part's indices), whether the part's
@@ -117,6 +120,10 @@ class Coupler {
   const BlockForces& forces() const { return forces_; }
   /// Momentum balance of the latest exchange, with the fluid velocity given to finish().
   const ExchangeTotals& totals() const { return totals_; }
+  /// This rank's exact sums behind totals(): on_blocks, on_fluid, exchanged, drag, pressure,
+  /// lift, added_mass and torque (x, y, z each), magnitude, unheld_torque. Reduced over the
+  /// ranks, they give the one-rank totals bit for bit.
+  const std::vector<ExactSum>& total_sums() const { return total_sums_; }
   /// Total force on block p (sum of the models) and its torque.
   Vec3 force(std::size_t p) const { return forces_.total(p); }
   Vec3 torque(std::size_t p) const { return forces_.torque[p]; }
@@ -169,6 +176,7 @@ class Coupler {
   std::vector<double> sx_, sy_, sz_, k_;
   BlockForces forces_;
   ExchangeTotals totals_;
+  std::vector<ExactSum> total_sums_;
   std::vector<Vec3> v_block_;       // block velocities at the exchange
   std::vector<Vec3> u_kernel_;      // kernel-averaged fluid velocity at the exchange
   std::vector<Vec3> prev_v_block_;  // for the added mass: the blocks' acceleration
@@ -178,7 +186,7 @@ class Coupler {
   std::vector<Vec3> am_explicit_;
   std::vector<double> am_alpha_, am_inertia_;
   double dt_ = 0;  // the exchange's interval (0: no accelerations yet)
-  double unheld_torque_ = 0;
+  ExactSum unheld_torque_;
   bool has_prev_ = false, has_fraction_ = false;
   std::unique_ptr<GridPart> part_;             // none: the whole grid
   std::vector<std::uint8_t> handled_, owned_;  // per block, with a part

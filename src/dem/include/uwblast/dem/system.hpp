@@ -215,9 +215,9 @@ class System {
   void block_pair_forces();
   template <class Law>
   void block_sums();
-  double block_elastic_energy() const;
+  ExactSum block_elastic_energy() const;
   void bond_forces();
-  double bond_elastic_energy() const;
+  ExactSum bond_elastic_energy() const;
   std::size_t num_block_contacts() const;
   double first_half(double h);
   int second_half(double h);
@@ -258,8 +258,8 @@ class System {
   BlockContacts blocks_;
   BondSet bonds_;
 
-  double work_in_ = 0;
-  double energy0_ = 0;                   // kinetic + potential + elastic at the start
+  ExactSum work_in_;    // this rank's own blocks' work, exact (the same bits on any rank count)
+  double energy0_ = 0;  // kinetic + potential + elastic at the start
   std::shared_ptr<Distribution> ranks_;  // null on one rank
 };
 

@@ -1,10 +1,12 @@
 #pragma once
 // The MPI communicator of a distributed run, with the few collectives the solvers need. Sums
-// that feed the physics go through sum_in_rank_order: every rank adds the partial sums in the
-// same order, so all ranks hold the same bits and a run repeats itself exactly.
+// of doubles go through ExactSum: exact, so every rank holds the same bits and a sum over a
+// distributed grid is the one-rank sum, for any rank count.
 #include <mpi.h>
 
 #include <vector>
+
+#include "uwblast/core/exact_sum.hpp"
 
 namespace uwb::par {
 
@@ -26,10 +28,11 @@ class Comm {
   bool root() const { return rank_ == 0; }
   void barrier() const;
 
-  /// The sum of every rank's `partial`, added in rank order (identical bits on every rank).
-  double sum_in_rank_order(double partial) const;
-  /// The same for each entry of `partial`, in place (one gather for all of them).
-  void sum_in_rank_order(std::vector<double>& partial) const;
+  /// The exact sum of every rank's terms, rounded once (the same bits on every rank and for any
+  /// rank count).
+  double sum(const ExactSum& partial) const;
+  /// The same for each entry (one reduction for all of them).
+  std::vector<double> sum(const std::vector<ExactSum>& partial) const;
   /// Each entry summed over the ranks, in place, where at most one rank's entry is not zero (a
   /// value its owner computed, the others' zero): exact, in any order.
   void sum_owned(std::vector<double>& values) const;
