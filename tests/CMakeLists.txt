@@ -1,4 +1,8 @@
 # Unit tests (GoogleTest) per library, plus the fast verification cases through the CLI.
+# The tests are glue around the libraries' code, which keeps its own optimisation: -O1 builds
+# them in about 30 % less time than -O2 (GoogleTest's and the fixtures' templates; the sanitized
+# build's largest units) and they run at the libraries' speed.
+add_compile_options(-O1)
 add_executable(uwblast_tests test_config.cpp test_output.cpp test_validation.cpp test_blast_parts.cpp
                              test_checkpoint.cpp test_parallel_for.cpp test_survive.cpp
                              test_field_inputs.cpp)
