@@ -193,7 +193,9 @@ add_test(NAME mpi.field_black_powder_np2
                  ${CMAKE_CURRENT_BINARY_DIR}/field_bp_ranks_np2 2 vtk/fluid.pvd
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/field_small.toml --set run.end_time=0.0055
                  --set holes.explosive=black_powder --set run.vtk_interval=0.002)
-set_tests_properties(mpi.field_black_powder_np2 PROPERTIES LABELS mpi COST 20)
+# In the Release run only (14 s sanitized): mpi.field_small_np2 runs the field bench's ranks
+# sanitized, and field.black_powder its burn.
+set_tests_properties(mpi.field_black_powder_np2 PROPERTIES LABELS "mpi;slow" COST 20)
 # Exact restart (issue 18): stopped at several step boundaries (the settle, the shot's start,
 # its middle, after the late switch), resumed, compared with the run that never stopped.
 function(add_restart_test name script)
