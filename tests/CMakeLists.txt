@@ -76,6 +76,8 @@ add_test(NAME report.blast_in_browser COMMAND ${CMAKE_COMMAND} -DUWB=${UWB} -DCH
          -P ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser.cmake)
 # A GoogleTest executable (with tests/parallel/mpi_main.cpp) run on 1, 2, 3 and 4 MPI ranks as
 # NAME_np1 ... NAME_np4: 3 divides no grid of the tests, and oversubscribing the cores is fine.
+# 3 and 4 ranks in the Release run only (labelled slow): sanitized and oversubscribing the 2 cores
+# they took 6-43 s each against 1-5 s in Release, and 1 and 2 ranks run the same code sanitized.
 function(add_mpi_tests name target)
   foreach(n 1 2 3 4)
     add_test(NAME ${name}_np${n}
@@ -83,6 +85,9 @@ function(add_mpi_tests name target)
                      $<TARGET_FILE:${target}>)
     set_tests_properties(${name}_np${n} PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT
       "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fluid/lsan.supp:print_suppressions=0;ASAN_OPTIONS=fast_unwind_on_malloc=0")
+    if(n GREATER 2)
+      set_tests_properties(${name}_np${n} PROPERTIES LABELS "mpi;slow")
+    endif()
   endforeach()
 endfunction()
 # Per-library unit tests live in tests/<lib>/ (each folder has its own CMakeLists.txt).

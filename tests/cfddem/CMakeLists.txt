@@ -8,7 +8,5 @@ add_executable(uwblast_cfddem_mpi_tests test_driver_ranks.cpp
                ${PROJECT_SOURCE_DIR}/tests/parallel/mpi_main.cpp)
 target_link_libraries(uwblast_cfddem_mpi_tests PRIVATE uwblast_cfddem GTest::gtest)
 add_mpi_tests(cfddem.ranks uwblast_cfddem_mpi_tests)
-# 3 and 4 ranks in the Release run only (43 and 42 s sanitized, oversubscribed, against 4 s in
-# Release): 1 and 2 ranks run the same driver, coupler and DEM code sanitized, re-partition and
-# checkpoint included.
-set_tests_properties(cfddem.ranks_np3 cfddem.ranks_np4 PROPERTIES LABELS "mpi;slow")
+# (3 and 4 ranks in the Release run only, as add_mpi_tests says: 1 and 2 ranks run the same
+# driver, coupler and DEM code sanitized, re-partition and checkpoint included.)

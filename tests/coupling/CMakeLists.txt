@@ -10,6 +10,3 @@ add_executable(uwblast_coupling_mpi_tests test_coupler_ranks.cpp
                ${PROJECT_SOURCE_DIR}/tests/parallel/mpi_main.cpp)
 target_link_libraries(uwblast_coupling_mpi_tests PRIVATE uwblast_coupling uwblast_parallel GTest::gtest)
 add_mpi_tests(coupling.ranks uwblast_coupling_mpi_tests)
-# 3 and 4 ranks in the Release run only, as the other libraries' MPI tests (6 s sanitized,
-# oversubscribed): 1 and 2 ranks run the same code sanitized.
-set_tests_properties(coupling.ranks_np3 coupling.ranks_np4 PROPERTIES LABELS "mpi;slow")

@@ -25,6 +25,5 @@ set_tests_properties(validate.dem.block_gas PROPERTIES LABELS known_failure)
 add_executable(uwblast_dem_ranks_tests test_dem_ranks.cpp ${PROJECT_SOURCE_DIR}/tests/parallel/mpi_main.cpp)
 target_link_libraries(uwblast_dem_ranks_tests PRIVATE uwblast_dem GTest::gtest)
 add_mpi_tests(dem.ranks uwblast_dem_ranks_tests)
-# Release run only but for 2 ranks, which run every path sanitized (1 rank: 60 s sanitized; 3 and
-# 4 oversubscribe the 2 cores).
-set_tests_properties(dem.ranks_np1 dem.ranks_np3 dem.ranks_np4 PROPERTIES LABELS "mpi;slow")
+# 1 rank in the Release run only too (60 s sanitized): 2 ranks run every path sanitized.
+set_tests_properties(dem.ranks_np1 PROPERTIES LABELS "mpi;slow")

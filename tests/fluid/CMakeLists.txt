@@ -12,9 +12,6 @@ add_executable(uwblast_fluid_mpi_tests test_pressure_ranks.cpp test_solver_ranks
                ${PROJECT_SOURCE_DIR}/tests/parallel/mpi_main.cpp)
 target_link_libraries(uwblast_fluid_mpi_tests PRIVATE uwblast_fluid GTest::gtest)
 add_mpi_tests(fluid.pressure uwblast_fluid_mpi_tests)
-# 3 and 4 ranks in the Release run only (32 and 38 s sanitized, oversubscribed, against 3 and 5 s
-# in Release): 1 and 2 ranks run the same code sanitized (the owned box and its ghosts, the halo
-# exchange, hypre on each rank's box), and parallel.decomposition_np3/np4 the distribution
-# layer's transfers between 3 and 4 ranks (the boxes that 3 and 4 cuts make); the Release run
-# still compares 3 and 4 ranks with the whole grid cell by cell.
-set_tests_properties(fluid.pressure_np3 fluid.pressure_np4 PROPERTIES LABELS "mpi;slow")
+# (3 and 4 ranks in the Release run only, as add_mpi_tests says: 1 and 2 ranks run the owned box
+# and its ghosts, the halo exchange and hypre on each rank's box sanitized; the Release run still
+# compares 3 and 4 ranks with the whole grid cell by cell.)
